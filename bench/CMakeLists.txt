@@ -16,13 +16,47 @@ target_link_libraries(rangecast_bench_arith PRIVATE
 target_compile_definitions(rangecast_bench_arith PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
-# bench/render: whole images, every surface, arithmetic and method.
+# The image benchmarks: tables, accuracy, stability.
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-add_executable(rangecast_bench_render render.cpp)
-set_target_properties(rangecast_bench_render PROPERTIES OUTPUT_NAME render)
-target_link_libraries(rangecast_bench_render PRIVATE
+
+# bench/tables: the paper's Tables 2 and 3 beside ours, with computed verdicts.
+add_executable(rangecast_bench_tables tables.cpp)
+set_target_properties(rangecast_bench_tables PROPERTIES OUTPUT_NAME tables)
+target_link_libraries(rangecast_bench_tables PRIVATE
   rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads)
-target_compile_definitions(rangecast_bench_render PRIVATE
+target_compile_definitions(rangecast_bench_tables PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
+# bench/accuracy: time against depth error while the tolerance sweeps; plot.py charts it.
+add_executable(rangecast_bench_accuracy accuracy.cpp)
+set_target_properties(rangecast_bench_accuracy PROPERTIES OUTPUT_NAME accuracy)
+target_link_libraries(rangecast_bench_accuracy PRIVATE
+  rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads)
+target_compile_definitions(rangecast_bench_accuracy PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
+# bench/stability: where point methods and ours fail; writes docs/stability.md and its pictures.
+include(${PROJECT_SOURCE_DIR}/cmake/find-openimageio.cmake)
+add_executable(rangecast_bench_stability stability.cpp)
+set_target_properties(rangecast_bench_stability PROPERTIES OUTPUT_NAME stability)
+target_include_directories(rangecast_bench_stability PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(rangecast_bench_stability PRIVATE
+  rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads
+  OpenImageIO::OpenImageIO)
+target_compile_definitions(rangecast_bench_stability PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
+# Smoke runs (tiny images, one repetition): every cell present and finite, no timing checks.
+if(RANGECAST_BUILD_TESTS)
+  # Debian's python3 has matplotlib (scripts/setup); a pyenv python3 first on PATH may not.
+  find_program(RANGECAST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(RANGECAST_PYTHON python3)
+  foreach(bench tables accuracy stability)
+    add_test(NAME bench_${bench} COMMAND ${CMAKE_COMMAND}
+      -DBENCH=$<TARGET_FILE:rangecast_bench_${bench}> -DNAME=${bench}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke/${bench} -DPYTHON=${RANGECAST_PYTHON}
+      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
+  endforeach()
+endif()

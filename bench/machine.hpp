@@ -23,15 +23,19 @@ inline std::string cpu_model() {
   return "unknown CPU";
 }
 
+inline std::string compiler() {
+#ifdef __clang__
+  return std::string("clang ") + __clang_version__;
+#else
+  return std::string("g++ ") + __VERSION__;
+#endif
+}
+
 /// One line each: machine, compiler, flags, and the threads this run uses.
 inline void print_machine(unsigned threads) {
   std::printf("machine:  %s, %u hardware threads\n", cpu_model().c_str(),
               std::thread::hardware_concurrency());
-#ifdef __clang__
-  std::printf("compiler: clang %s\n", __clang_version__);
-#else
-  std::printf("compiler: g++ %s\n", __VERSION__);
-#endif
+  std::printf("compiler: %s\n", compiler().c_str());
   std::printf("flags:    %s\n", RANGECAST_BUILD_FLAGS);
   std::printf("threads:  %u\n", threads);
 }

@@ -22,9 +22,12 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include "images.hpp"
+
 namespace fs = std::filesystem;
 namespace oiio = OIIO;
 using namespace rangecast;
+using namespace rangecast::images;
 
 namespace {
 
@@ -83,93 +86,6 @@ void check_writable(const std::string& path, const char* what) {
   if (access(dir.c_str(), W_OK) != 0)
     throw usage_error(std::string(what) + " '" + path + "': directory '" + dir.string() +
                       "' is not writable");
-}
-
-/// Writes buf to path through a temporary name in the same directory and a
-/// rename, so an interrupted run never leaves half an image.
-void write_image(oiio::ImageBuf& buf, const std::string& path, oiio::TypeDesc format) {
-  const fs::path p(path);
-  const fs::path tmp =
-      p.parent_path() / ("." + p.stem().string() + ".partial" + p.extension().string());
-  if (!buf.write(tmp.string(), format)) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write '" + path + "': " + buf.geterror());
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
-}
-
-bool is_float_format(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return ext == ".exr" || ext == ".hdr";
-}
-
-float to_srgb(float linear) {
-  const float c = std::clamp(linear, 0.0f, 1.0f);
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f;
-}
-
-/// The colour image: linear floats for EXR, sRGB for 8-bit formats.
-oiio::ImageBuf color_image(const frame& f, bool linear) {
-  oiio::ImageBuf buf(oiio::ImageSpec(f.width, f.height, 3, oiio::TypeDesc::FLOAT));
-  std::vector<float> pixels(f.color.size() * 3);
-  for (std::size_t k = 0; k < f.color.size(); ++k)
-    for (int c = 0; c < 3; ++c)
-      pixels[3 * k + c] = linear ? f.color[k][c] : to_srgb(f.color[k][c]);
-  buf.set_pixels(buf.roi(), oiio::TypeDesc::FLOAT, pixels.data());
-  return buf;
-}
-
-/// Inclusion evaluations per pixel on a log scale, through the inferno map.
-oiio::ImageBuf cost_image(const frame& f) {
-  const std::uint32_t most =
-      std::max<std::uint32_t>(1, *std::max_element(f.cost.begin(), f.cost.end()));
-  oiio::ImageBuf gray(oiio::ImageSpec(f.width, f.height, 1, oiio::TypeDesc::FLOAT));
-  std::vector<float> v(f.cost.size());
-  for (std::size_t k = 0; k < v.size(); ++k)
-    v[k] = float(std::log1p(double(f.cost[k])) / std::log1p(double(most)));
-  gray.set_pixels(gray.roi(), oiio::TypeDesc::FLOAT, v.data());
-  return oiio::ImageBufAlgo::color_map(gray, 0, "inferno");
-}
-
-oiio::ImageBuf depth_image(const frame& f) {
-  oiio::ImageSpec spec(f.width, f.height, 1, oiio::TypeDesc::FLOAT);
-  spec.channelnames = {"Z"};
-  oiio::ImageBuf buf(spec);
-  buf.set_pixels(buf.roi(), oiio::TypeDesc::FLOAT, f.depth.data());
-  return buf;
-}
-
-/// Tiles in a grid, each with its label below; labels need the DejaVu font
-/// (scripts/setup installs it) and are left out, with a warning, without it.
-oiio::ImageBuf contact_sheet(const std::vector<std::pair<std::string, oiio::ImageBuf>>& tiles,
-                             int columns) {
-  const int w = tiles.front().second.spec().width, h = tiles.front().second.spec().height;
-  const int label = std::max(18, h / 10), rows = int(tiles.size() + columns - 1) / columns;
-  oiio::ImageBuf sheet(oiio::ImageSpec(columns * w, rows * (h + label), 3, oiio::TypeDesc::FLOAT));
-  const float white[3] = {1, 1, 1};
-  oiio::ImageBufAlgo::fill(sheet, white);
-  bool warned = false;
-  for (std::size_t k = 0; k < tiles.size(); ++k) {
-    const int x = int(k % columns) * w, y = int(k / columns) * (h + label);
-    oiio::ImageBufAlgo::paste(sheet, x, y, 0, 0, tiles[k].second);
-    const float ink[3] = {0.1f, 0.1f, 0.1f};
-    if (!oiio::ImageBufAlgo::render_text(sheet, x + w / 2, y + h + label * 3 / 4, tiles[k].first,
-                                         label * 3 / 5, "DejaVuSans", ink,
-                                         oiio::ImageBufAlgo::TextAlignX::Center) &&
-        !warned) {
-      std::cerr << "rangecast-render: warning: no font for labels (" << sheet.geterror() << ")\n";
-      warned = true;
-    }
-  }
-  return sheet;
 }
 
 /// Progress on stderr, one line rewritten in place, only on a terminal.

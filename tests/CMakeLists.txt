@@ -46,3 +46,7 @@ add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
 if(TARGET quickstart)
   add_test(NAME quickstart COMMAND quickstart)
 endif()
+
+# Where methods fail (issue 7): each case of docs/stability.md, asserted.
+rangecast_add_test(stability_test)
+target_link_libraries(stability_test PRIVATE glm::glm Threads::Threads)

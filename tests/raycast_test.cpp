@@ -336,7 +336,7 @@ TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[rayca
       for (int i = 0; i < size; ++i) {
         const std::size_t k = std::size_t(j) * size + std::size_t(i);
         std::size_t verified = 0;
-        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (const frame& f : frames) {
           if (f.status[k] == pixel_status::verified) {
             ++verified;

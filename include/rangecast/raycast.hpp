@@ -110,7 +110,7 @@ struct render_totals {
 struct frame {
   int width = 0, height = 0;
   std::vector<glm::vec3> color;    ///< linear RGB in [0, 1]
-  std::vector<float> depth;        ///< t along the unit ray direction; +inf where missed
+  std::vector<double> depth;       ///< t along the unit ray direction; +inf where missed
   std::vector<std::uint32_t> cost; ///< inclusion evaluations (F and G) per pixel
   std::vector<pixel_status> status;
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
@@ -213,7 +213,7 @@ frame render_with(const H& h, const scene& s, const render_options& o) {
   out.height = o.height;
   const std::size_t n = std::size_t(o.width) * std::size_t(o.height);
   out.color.assign(n, glm::vec3(s.background));
-  out.depth.assign(n, std::numeric_limits<float>::infinity());
+  out.depth.assign(n, std::numeric_limits<double>::infinity());
   out.cost.assign(n, 0);
   out.status.assign(n, pixel_status::miss);
   out.singular.assign(n, 0);
@@ -250,7 +250,7 @@ frame render_with(const H& h, const scene& s, const render_options& o) {
       if (!result.root) continue;
       const double t = result.root->t;
       out.status[k] = pixel_status(1 + int(result.root->status));
-      out.depth[k] = float(t);
+      out.depth[k] = t;
       const glm::dvec3 p = s.view.eye + t * dir;
       const auto normal = surface_normal(h, p);
       out.singular[k] = !normal;

@@ -211,12 +211,17 @@ public:
       const X fx = f_(variable(lo, hi, t_symbol));
       ++stats_.f_evaluations;
       if (!contains(to_interval(fx), T(0))) continue;
+      // A bounded inclusion means no pole in the piece: only then can a sign
+      // change prove a root (1/(t - 1) changes sign at t = 1 with no root).
+      bool bounded = to_interval(fx).is_bounded();
       if constexpr (affine_type<X>) {
         // AA turns an overflow anywhere into "entire"; IA keeps the bounded
         // side, so where AA sees nothing it gets a second opinion.
-        if (!to_interval(fx).is_bounded()) {
+        if (!bounded) {
           ++stats_.f_evaluations;
-          if (!contains(to_interval(f_(point(lo, hi))), T(0))) continue;
+          const point second = to_interval(f_(point(lo, hi)));
+          if (!contains(second, T(0))) continue;
+          bounded = second.is_bounded();
         }
       }
       if constexpr (affine_type<X>)
@@ -226,13 +231,14 @@ public:
       const T m = std::midpoint(lo, hi);
       const bool small = hi - lo < tolerance_;
       if (small || !(lo < m && m < hi)) {
-        if (!candidate(lo, hi, small ? root_status::tolerance : root_status::resolution, emit))
+        if (!candidate(lo, hi, small ? root_status::tolerance : root_status::resolution, bounded,
+                       emit))
           return;
         continue;
       }
 
-      // 3. Hybrid: on a monotone piece the ends' signs decide.
-      if (opt_.method != root_method::pure) {
+      // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
+      if (opt_.method != root_method::pure && bounded) {
         const dual<X> fg = f_(dual<X>::variable(variable(lo, hi, t_symbol)));
         ++stats_.g_evaluations;
         if (excludes_zero(to_interval(fg.derivative()))) {
@@ -298,10 +304,11 @@ private:
 
   /// A piece that could not be excluded: verify it if asked, then emit. On
   /// a monotone piece, equal end signs prove there is no root after all.
+  /// Signs prove nothing where f may have a pole (an unbounded inclusion).
   template <class Emit>
-  bool candidate(T lo, T hi, root_status status, Emit& emit) {
+  bool candidate(T lo, T hi, root_status status, bool bounded, Emit& emit) {
     rangecast::root<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
-    if (opt_.verify) {
+    if (opt_.verify && bounded) {
       const int s_lo = sign_at(lo), s_hi = sign_at(hi);
       const point g = to_interval(f_(dual<point>::variable(point(lo, hi))).derivative());
       ++stats_.g_evaluations;
@@ -359,11 +366,29 @@ private:
       estimate = std::midpoint(a, b);
     }
     r.t = estimate;
-    // The bracket's ends were signed in plain floating point; keep it as the
-    // enclosure only once point enclosures confirm it (never without verify:
-    // then the enclosure is the proven piece).
+    // The bracket's ends were signed in plain floating point. On the
+    // monotone piece the root lies after any point whose sign is s_lo's and
+    // before any point of the other sign, so each end a point enclosure
+    // confirms tightens its side of the proven piece (without verify the
+    // enclosure stays the proven piece).
     if (a == lo && b == hi) return r;
-    if (opt_.verify && sign_at(a) * sign_at(b) < 0) r.enclosure = interval<T>(a, b);
+    if (opt_.verify) {
+      T enclosure_lo = lo, enclosure_hi = hi;
+      const auto tighten = [&](T x, int s) {
+        if (s == s_lo) enclosure_lo = std::max(enclosure_lo, x);
+        if (s == -s_lo) enclosure_hi = std::min(enclosure_hi, x);
+      };
+      for (const T end : {a, b}) {
+        const int s = sign_at(end);
+        tighten(end, s);
+        if (s == 0) { // f within rounding of 0 there (or exactly 0): try its neighbours
+          const T below = next_down(end), above = next_up(end);
+          if (lo <= below) tighten(below, sign_at(below));
+          if (above <= hi) tighten(above, sign_at(above));
+        }
+      }
+      r.enclosure = interval<T>(enclosure_lo, enclosure_hi);
+    }
     return r;
   }
 

@@ -1,0 +1,237 @@
+#!/usr/bin/python3
+"""Charts bench/accuracy's CSV: time per image against depth error.
+
+One panel per surface, one line per configuration through its tolerances,
+log-log; the grey steps are each panel's Pareto front. Usage:
+
+    /usr/bin/python3 bench/plot.py accuracy.csv accuracy.png [--title TEXT]
+
+Needs matplotlib (Debian's python3-matplotlib; scripts/setup installs it).
+"""
+
+import argparse
+import csv
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+COLUMNS = [
+    "surface",
+    "configuration",
+    "tolerance",
+    "median_ms",
+    "mean_depth_error",
+    "only_config",
+    "only_reference",
+    "reference_unverified",
+]
+NUMBERS = COLUMNS[2:]
+
+# A log axis has no 0: errors of exactly 0 are drawn here, and the figure says so.
+ERROR_FLOOR = 1e-17
+REFERENCE_TOLERANCE = 1e-12  # bench/accuracy.cpp's reference_tolerance
+
+# Colour by arithmetic (IA blues, AA browns, AA' green, RAA reds), marker by method.
+STYLES = {
+    "IA pure": ("#1f4e9c", "o"),
+    "IA Brent": ("#5b9bd5", "s"),
+    "AA pure": ("#e07b00", "o"),
+    "AA Brent": ("#8c510a", "s"),
+    "AA' pure": ("#2e8b57", "v"),
+    "RAA pure": ("#c0392b", "o"),
+    "RAA Brent": ("#8e44ad", "s"),
+    "RAA Newton": ("#e377c2", "D"),
+}
+FALLBACK_MARKERS = "^<>phX*"
+
+
+def fail(message):
+    sys.exit(f"plot.py: {message}")
+
+
+def read_rows(path):
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            if reader.fieldnames is None:
+                fail(f"{path} is empty")
+            missing = [c for c in COLUMNS if c not in reader.fieldnames]
+            if missing:
+                fail(f"{path} is not bench/accuracy's CSV: no column {', '.join(missing)}")
+            rows = list(reader)
+    except OSError as e:
+        fail(f"cannot read {path}: {e.strerror}")
+    if not rows:
+        fail(f"{path} has no rows")
+    for line, row in enumerate(rows, start=2):
+        for column in NUMBERS:
+            try:
+                row[column] = float(row[column])
+            except (TypeError, ValueError):
+                fail(f"{path}:{line}: {column} is not a number: {row[column]!r}")
+            if not math.isfinite(row[column]):
+                fail(f"{path}:{line}: {column} is not finite")
+    return rows
+
+
+def ordered(values):
+    """The distinct values, in order of first appearance."""
+    return list(dict.fromkeys(values))
+
+
+def pareto_front(points):
+    """The (error, ms) points that no other point beats in both, by error."""
+    front = [
+        p
+        for p in points
+        if not any(q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1]) for q in points)
+    ]
+    return sorted(set(front))
+
+
+def label_times(ax, ms):
+    """Plain millisecond labels, with more ticks per decade the less the panel spans."""
+    decades = math.log10(max(ms) / min(ms))
+    subs = (1, 1.5, 2, 3, 5, 7) if decades < 0.5 else (1, 2, 5) if decades < 1.5 else (1,)
+    ax.yaxis.set_major_locator(ticker.LogLocator(subs=subs))
+    ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+
+
+def style(configuration, index):
+    if configuration in STYLES:
+        return STYLES[configuration]
+    return (f"C{index % 10}", FALLBACK_MARKERS[index % len(FALLBACK_MARKERS)])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("csv", help="bench/accuracy --csv output")
+    parser.add_argument("png", help="the chart to write")
+    parser.add_argument("--title", help="the figure's title")
+    args = parser.parse_args()
+
+    rows = read_rows(args.csv)
+    surfaces = ordered(r["surface"] for r in rows)
+    configurations = ordered(r["configuration"] for r in rows)
+    tolerances = sorted({r["tolerance"] for r in rows}, reverse=True)
+
+    columns = min(3, len(surfaces))
+    panel_rows = math.ceil(len(surfaces) / columns)
+    fig, axes = plt.subplots(
+        panel_rows,
+        columns,
+        figsize=(4 * columns, 3.3 * panel_rows + 1.1),
+        dpi=100,
+        sharex=True,
+        squeeze=False,
+    )
+    clamped = 0
+    for index, surface in enumerate(surfaces):
+        ax = axes[index // columns][index % columns]
+        mine = [r for r in rows if r["surface"] == surface]
+        points = [(r["mean_depth_error"], r["median_ms"]) for r in mine]
+
+        # The front first, underneath: a grey staircase and a halo on its points.
+        front = pareto_front(points)
+        xs = [max(e, ERROR_FLOOR) for e, _ in front]
+        ys = [ms for _, ms in front]
+        ax.step(xs, ys, where="post", color="0.55", lw=1.4, zorder=1)
+        ax.scatter(xs, ys, s=190, color="0.82", edgecolors="none", zorder=2)
+
+        for c, configuration in enumerate(configurations):
+            colour, marker = style(configuration, c)
+            line = sorted(
+                (r for r in mine if r["configuration"] == configuration),
+                key=lambda r: -r["tolerance"],
+            )
+            if not line:
+                continue
+            errors = [max(r["mean_depth_error"], ERROR_FLOOR) for r in line]
+            clamped += sum(r["mean_depth_error"] < ERROR_FLOOR for r in line)
+            ms = [r["median_ms"] for r in line]
+            ax.plot(errors, ms, color=colour, lw=1.2, alpha=0.85, zorder=3)
+            for r, e, t in zip(line, errors, ms):
+                mismatched = r["only_config"] + r["only_reference"] > 0
+                ax.plot(
+                    e,
+                    t,
+                    marker=marker,
+                    ms=5.5,
+                    color=colour,
+                    mfc="white" if mismatched else colour,
+                    mew=1.3,
+                    zorder=4,
+                )
+
+        ax.axvline(REFERENCE_TOLERANCE, color="0.4", ls=":", lw=1, zorder=0)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        label_times(ax, [ms for _, ms in points])
+        unverified = int(mine[0]["reference_unverified"])
+        title = surface if not unverified else f"{surface} ({unverified} ref. px unproven)"
+        ax.set_title(title, fontsize=11)
+        ax.grid(True, which="major", color="0.9", lw=0.6)
+        ax.tick_params(labelsize=8)
+        if index % columns == 0:
+            ax.set_ylabel("median ms per image", fontsize=9)
+    for index in range(len(surfaces), panel_rows * columns):
+        axes[index // columns][index % columns].set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("mean depth error / box diagonal", fontsize=9)
+        ax.xaxis.set_tick_params(labelbottom=True)
+
+    handles = []
+    for c, configuration in enumerate(configurations):
+        colour, marker = style(configuration, c)
+        handles.append(
+            Line2D([], [], color=colour, marker=marker, ms=6, lw=1.2, label=configuration)
+        )
+    handles += [
+        Line2D(
+            [], [], color="0.55", lw=1.4, marker="o", ms=12, mfc="0.82", mec="0.82",
+            label="Pareto front",
+        ),
+        Line2D(
+            [], [], color="0.3", marker="o", ms=6, mfc="white", lw=0,
+            label="hollow: hit/miss mismatch",
+        ),
+        Line2D([], [], color="0.4", ls=":", lw=1, label="reference tolerance"),
+    ]
+    fig.legend(
+        handles=handles, loc="upper center", ncol=6, fontsize=9, frameon=False,
+        bbox_to_anchor=(0.5, 0.965),
+    )
+
+    tight, loose = tolerances[-1], tolerances[0]
+    fig.suptitle(
+        args.title
+        or f"Time per image against depth error, tolerance {loose:.0e} to {tight:.0e} "
+        "of the box diagonal",
+        fontsize=13,
+        y=0.995,
+    )
+    notes = [
+        f"Each line runs through its tolerances from {loose:.0e} (right) to {tight:.0e} (left). "
+        "Depth error: |t - t_ref| / box diagonal, mean over pixels hit by both; reference: "
+        f"reduced AA + interval Newton at {REFERENCE_TOLERANCE:.0e}, outward rounding,",
+        "proven hits and misses only. Hollow markers: some pixels hit by only one of the "
+        "configuration and the reference. Pareto front: points no other point of the panel "
+        "beats in both time and error. Time axes differ between panels.",
+    ]
+    if clamped:
+        notes.append(f"{clamped} point(s) with a mean error of exactly 0 are drawn at "
+                     f"{ERROR_FLOOR:.0e}.")
+    fig.text(0.01, 0.005, "\n".join(notes), fontsize=7.5, color="0.3", va="bottom")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.935))
+    fig.savefig(args.png)
+
+
+if __name__ == "__main__":
+    main()

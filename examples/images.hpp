@@ -1,0 +1,174 @@
+// examples/images.hpp: a rendered frame as image files (OpenImageIO), shared
+// by rangecast-render and the benchmarks that draw pictures.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <rangecast/raycast.hpp>
+
+namespace rangecast::images {
+
+namespace oiio = OIIO;
+namespace fs = std::filesystem;
+
+/// Writes buf to path through a temporary name in the same directory and a
+/// rename, so an interrupted run never leaves half an image.
+inline void write_image(oiio::ImageBuf& buf, const std::string& path, oiio::TypeDesc format) {
+  const fs::path p(path);
+  const fs::path tmp =
+      p.parent_path() / ("." + p.stem().string() + ".partial" + p.extension().string());
+  if (!buf.write(tmp.string(), format)) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write '" + path + "': " + buf.geterror());
+  }
+  std::error_code ec;
+  fs::rename(tmp, p, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+inline bool is_float_format(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext == ".exr" || ext == ".hdr";
+}
+
+inline float to_srgb(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f;
+}
+
+/// The colour image: linear floats for EXR, sRGB for 8-bit formats.
+inline oiio::ImageBuf color_image(const frame& f, bool linear) {
+  oiio::ImageBuf buf(oiio::ImageSpec(f.width, f.height, 3, oiio::TypeDesc::FLOAT));
+  std::vector<float> pixels(f.color.size() * 3);
+  for (std::size_t k = 0; k < f.color.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      pixels[3 * k + c] = linear ? f.color[k][c] : to_srgb(f.color[k][c]);
+  buf.set_pixels(buf.roi(), oiio::TypeDesc::FLOAT, pixels.data());
+  return buf;
+}
+
+/// Inclusion evaluations per pixel on a log scale from 0 to most (higher
+/// costs saturate), through the inferno map: one scale for several frames.
+inline oiio::ImageBuf cost_image(const frame& f, std::uint32_t most) {
+  most = std::max<std::uint32_t>(1, most);
+  oiio::ImageBuf gray(oiio::ImageSpec(f.width, f.height, 1, oiio::TypeDesc::FLOAT));
+  std::vector<float> v(f.cost.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    v[k] = float(std::min(1.0, std::log1p(double(f.cost[k])) / std::log1p(double(most))));
+  gray.set_pixels(gray.roi(), oiio::TypeDesc::FLOAT, v.data());
+  return oiio::ImageBufAlgo::color_map(gray, 0, "inferno");
+}
+
+/// Inclusion evaluations per pixel on a log scale, through the inferno map.
+inline oiio::ImageBuf cost_image(const frame& f) {
+  return cost_image(f, *std::max_element(f.cost.begin(), f.cost.end()));
+}
+
+/// The colour status_image gives a pixel status, in sRGB: a miss is the
+/// background, a proven hit green, a hit at tolerance amber, at resolution
+/// purple, a spent budget red.
+inline glm::vec3 status_color(pixel_status s) noexcept {
+  switch (s) {
+  case pixel_status::miss:
+    return {0.93f, 0.93f, 0.93f};
+  case pixel_status::verified:
+    return {0.30f, 0.72f, 0.32f};
+  case pixel_status::tolerance:
+    return {1.00f, 0.70f, 0.05f};
+  case pixel_status::resolution:
+    return {0.58f, 0.25f, 0.80f};
+  case pixel_status::budget:
+    return {0.90f, 0.10f, 0.10f};
+  }
+  return {0, 0, 0};
+}
+
+/// Hits whose normal fell back because the gradient vanished, in sRGB.
+inline constexpr glm::vec3 singular_color{0.10f, 0.35f, 1.00f};
+
+/// What the root search knew at each pixel (status_color), shaded by the
+/// render's brightness so the shape stays readable. Singular normals are
+/// blue, and their neighbours half blue, so that a single pixel still shows.
+inline oiio::ImageBuf status_image(const frame& f) {
+  const int w = f.width, h = f.height;
+  std::vector<float> pixels(std::size_t(w) * std::size_t(h) * 3);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::size_t k = std::size_t(j) * std::size_t(w) + std::size_t(i);
+      glm::vec3 c = status_color(f.status[k]);
+      if (f.status[k] != pixel_status::miss) {
+        const float brightness = glm::dot(f.color[k], glm::vec3(0.2126f, 0.7152f, 0.0722f));
+        c *= 0.55f + 0.45f * to_srgb(brightness);
+      }
+      bool near_singular = false;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int x = i + di, y = j + dj;
+          if (x >= 0 && x < w && y >= 0 && y < h &&
+              f.singular[std::size_t(y) * std::size_t(w) + std::size_t(x)])
+            near_singular = true;
+        }
+      if (f.singular[k])
+        c = singular_color;
+      else if (near_singular)
+        c = 0.5f * (c + singular_color);
+      for (int ch = 0; ch < 3; ++ch)
+        pixels[3 * k + ch] = c[ch];
+    }
+  oiio::ImageBuf buf(oiio::ImageSpec(w, h, 3, oiio::TypeDesc::FLOAT));
+  buf.set_pixels(buf.roi(), oiio::TypeDesc::FLOAT, pixels.data());
+  return buf;
+}
+
+inline oiio::ImageBuf depth_image(const frame& f) {
+  oiio::ImageSpec spec(f.width, f.height, 1, oiio::TypeDesc::FLOAT);
+  spec.channelnames = {"Z"};
+  oiio::ImageBuf buf(spec);
+  buf.set_pixels(buf.roi(), oiio::TypeDesc::DOUBLE, f.depth.data()); // stored as float
+  return buf;
+}
+
+/// Tiles in a grid, each with its label below; labels need the DejaVu font
+/// (scripts/setup installs it) and are left out, with a warning, without it.
+inline oiio::ImageBuf
+contact_sheet(const std::vector<std::pair<std::string, oiio::ImageBuf>>& tiles, int columns) {
+  const int w = tiles.front().second.spec().width, h = tiles.front().second.spec().height;
+  const int label = std::max(18, h / 10), rows = int(tiles.size() + columns - 1) / columns;
+  oiio::ImageBuf sheet(oiio::ImageSpec(columns * w, rows * (h + label), 3, oiio::TypeDesc::FLOAT));
+  const float white[3] = {1, 1, 1};
+  oiio::ImageBufAlgo::fill(sheet, white);
+  bool warned = false;
+  for (std::size_t k = 0; k < tiles.size(); ++k) {
+    const int x = int(k % columns) * w, y = int(k / columns) * (h + label);
+    oiio::ImageBufAlgo::paste(sheet, x, y, 0, 0, tiles[k].second);
+    const float ink[3] = {0.1f, 0.1f, 0.1f};
+    if (!oiio::ImageBufAlgo::render_text(sheet, x + w / 2, y + h + label * 3 / 4, tiles[k].first,
+                                         label * 3 / 5, "DejaVuSans", ink,
+                                         oiio::ImageBufAlgo::TextAlignX::Center) &&
+        !warned) {
+      std::cerr << "warning: no font for labels (" << sheet.geterror() << ")\n";
+      warned = true;
+    }
+  }
+  return sheet;
+}
+
+} // namespace rangecast::images
