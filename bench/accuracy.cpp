@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,17 +26,15 @@
 #include <rangecast/surfaces.hpp>
 
 #include "machine.hpp"
+#include "measure.hpp"
 
 using namespace rangecast;
 
 namespace {
 
-struct config {
-  const char* label;
-  arithmetic arith;
-  root_method method;
-  bool narrowing;
-};
+using bench::config;
+using bench::format;
+using bench::median;
 
 // One line each on the chart.
 const std::vector<config> configs = {
@@ -50,12 +49,7 @@ const std::vector<config> configs = {
 };
 
 constexpr double reference_tolerance = 1e-12;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+const config reference_config{"RAA Newton", arithmetic::raa, root_method::hybrid_newton, true};
 
 bool proven(pixel_status s) { return s == pixel_status::miss || s == pixel_status::verified; }
 
@@ -95,27 +89,29 @@ struct cell {
   comparison errors;
 };
 
+/// The error a cell is ranked by: a cell that hits nothing the reference
+/// hits has measured nothing, and one that misses a proven hit is wrong.
+double ranked_error(const cell& c) {
+  if (c.errors.both_hit == 0 || c.errors.only_reference > 0)
+    return std::numeric_limits<double>::infinity();
+  return c.errors.mean_error;
+}
+
 /// Cells no other cell beats in both time and mean error, fastest first.
 std::vector<const cell*> pareto_front(const std::vector<cell>& cells) {
   std::vector<const cell*> front;
   for (const cell& p : cells) {
-    const double p_ms = median(p.ms);
+    const double p_ms = median(p.ms), p_error = ranked_error(p);
+    if (p_error == std::numeric_limits<double>::infinity()) continue;
     const bool dominated = std::any_of(cells.begin(), cells.end(), [&](const cell& q) {
-      const double q_ms = median(q.ms);
-      return q_ms <= p_ms && q.errors.mean_error <= p.errors.mean_error &&
-             (q_ms < p_ms || q.errors.mean_error < p.errors.mean_error);
+      const double q_ms = median(q.ms), q_error = ranked_error(q);
+      return q_ms <= p_ms && q_error <= p_error && (q_ms < p_ms || q_error < p_error);
     });
     if (!dominated) front.push_back(&p);
   }
   std::sort(front.begin(), front.end(),
             [](const cell* a, const cell* b) { return median(a->ms) < median(b->ms); });
   return front;
-}
-
-std::string format(const char* spec, double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, spec, value);
-  return text;
 }
 
 /// "RAA Newton 1e-06 (3.2 ms, 4.1e-10)", and the mismatched pixels if any.
@@ -168,9 +164,9 @@ int main(int argc, char** argv) {
   std::snprintf(setup, sizeof setup,
                 "accuracy: %dx%d, %u threads, median of %d after 1 warm-up; %zu tolerances "
                 "%.0e..%.0e of the box diagonal, box domain, verification on, outward rounding; "
-                "reference RAA Newton at %.0e",
+                "reference %s at %.0e",
                 size, size, threads, reps, tolerances.size(), tolerances.front(), tolerances.back(),
-                reference_tolerance);
+                reference_config.label, reference_tolerance);
   bench::print_machine(threads);
   std::printf("%s\n\n", setup);
   std::ofstream csv, markdown;
@@ -181,7 +177,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     csv << "surface,configuration,tolerance,median_ms,evals_per_pixel,both_hit,mean_depth_error,"
-           "max_depth_error,only_config,only_reference,reference_unverified\n";
+           "max_depth_error,only_config,only_reference,reference_unverified,reference,"
+           "reference_tolerance\n";
   }
   if (!markdown_path.empty()) {
     markdown.open(markdown_path);
@@ -216,9 +213,7 @@ int main(int argc, char** argv) {
     render_options base;
     base.width = base.height = size;
     base.threads = threads;
-    render_options reference_options = base;
-    reference_options.arith = arithmetic::raa;
-    reference_options.method = root_method::hybrid_newton;
+    render_options reference_options = reference_config.applied_to(base);
     reference_options.tolerance = reference_tolerance;
     const frame reference = render(surface, view, reference_options);
     const auto reference_unverified =
@@ -231,10 +226,7 @@ int main(int argc, char** argv) {
         cells.push_back({c, tolerance, {}, 0, {}});
     for (int rep = -1; rep < reps; ++rep) // rep -1: the warm-up, and the errors
       for (cell& x : cells) {
-        render_options o = base;
-        o.arith = configs[x.config].arith;
-        o.method = configs[x.config].method;
-        o.narrowing = configs[x.config].narrowing;
+        render_options o = configs[x.config].applied_to(base);
         o.tolerance = x.tolerance;
         const frame f = render(surface, view, o);
         if (rep >= 0) {
@@ -253,7 +245,8 @@ int main(int argc, char** argv) {
             << format("%.6g", median(x.ms)) << ',' << format("%.6g", x.evals_per_pixel) << ','
             << e.both_hit << ',' << format("%.6e", e.mean_error) << ','
             << format("%.6e", e.max_error) << ',' << e.only_config << ',' << e.only_reference << ','
-            << reference_unverified << '\n';
+            << reference_unverified << ',' << reference_config.label << ','
+            << format("%.0e", reference_tolerance) << '\n';
     }
     std::string front;
     std::vector<bool> on_front(configs.size());
@@ -293,7 +286,8 @@ int main(int argc, char** argv) {
     summary += std::string(k ? "," : "") + " " + configs[order[k]].label + " " +
                std::to_string(front_points[order[k]]) + " (" +
                std::to_string(front_surfaces[order[k]]) + ")";
-  summary += ".  \nProven hits of the reference missed by any configuration at any tolerance: " +
+  summary += ".  \nProven hits of the reference missed, summed over every configuration and "
+             "tolerance: " +
              std::to_string(proven_hits_missed) + ". Images with pixels hit only by the " +
              "configuration (unproven grazing hits where the reference proves a miss): " +
              std::to_string(grazing_cells) + " of " + std::to_string(cells_run) + ", " +

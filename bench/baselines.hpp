@@ -33,6 +33,9 @@ struct result {
 /// bracket of finite doubles is down to adjacent numbers within about 2100.
 inline constexpr int stuck_after = 4096;
 
+/// Newton's iteration limit unless a caller gives another.
+inline constexpr int newton_iterations = 50;
+
 namespace detail {
 
 /// Classical bisection of the bracket [lo, hi], whose ends' values differ in
@@ -89,7 +92,7 @@ result march_bisect(F&& f, double a, double b, int steps, double tol) {
 /// (then it reports none), nor a root at all (a step can be short near a
 /// minimum of |f| that does not reach 0).
 template <class F>
-result newton(F&& f, double a, double b, double tol, int max_iterations = 50) {
+result newton(F&& f, double a, double b, double tol, int max_iterations = newton_iterations) {
   using d = rangecast::dual<double>;
   double t = a;
   std::size_t evaluations = 0;

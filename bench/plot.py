@@ -21,21 +21,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib import ticker  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-COLUMNS = [
-    "surface",
-    "configuration",
+NUMBERS = [
     "tolerance",
     "median_ms",
+    "both_hit",
     "mean_depth_error",
     "only_config",
     "only_reference",
     "reference_unverified",
+    "reference_tolerance",
 ]
-NUMBERS = COLUMNS[2:]
+COLUMNS = ["surface", "configuration", "reference"] + NUMBERS
 
 # A log axis has no 0: errors of exactly 0 are drawn here, and the figure says so.
 ERROR_FLOOR = 1e-17
-REFERENCE_TOLERANCE = 1e-12  # bench/accuracy.cpp's reference_tolerance
 
 # Colour by arithmetic (IA blues, AA browns, AA' green, RAA reds), marker by method.
 STYLES = {
@@ -85,19 +84,30 @@ def ordered(values):
     return list(dict.fromkeys(values))
 
 
-def pareto_front(points):
+def ranked_error(row):
+    """As bench/accuracy ranks a cell: one that hits nothing the reference hits
+    has measured nothing, and one that misses a proven hit is wrong."""
+    if row["both_hit"] == 0 or row["only_reference"] > 0:
+        return math.inf
+    return row["mean_depth_error"]
+
+
+def pareto_front(rows):
     """The (error, ms) points that no other point beats in both, by error."""
+    points = [(ranked_error(r), r["median_ms"]) for r in rows]
     front = [
         p
         for p in points
-        if not any(q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1]) for q in points)
+        if p[0] != math.inf
+        and not any(q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1]) for q in points)
     ]
     return sorted(set(front))
 
 
 def label_times(ax, ms):
     """Plain millisecond labels, with more ticks per decade the less the panel spans."""
-    decades = math.log10(max(ms) / min(ms))
+    positive = [t for t in ms if t > 0] or [1.0]
+    decades = math.log10(max(positive) / min(positive))
     subs = (1, 1.5, 2, 3, 5, 7) if decades < 0.5 else (1, 2, 5) if decades < 1.5 else (1,)
     ax.yaxis.set_major_locator(ticker.LogLocator(subs=subs))
     ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
@@ -121,6 +131,8 @@ def main():
     surfaces = ordered(r["surface"] for r in rows)
     configurations = ordered(r["configuration"] for r in rows)
     tolerances = sorted({r["tolerance"] for r in rows}, reverse=True)
+    reference = rows[0]["reference"]
+    reference_tolerance = rows[0]["reference_tolerance"]
 
     columns = min(3, len(surfaces))
     panel_rows = math.ceil(len(surfaces) / columns)
@@ -139,7 +151,7 @@ def main():
         points = [(r["mean_depth_error"], r["median_ms"]) for r in mine]
 
         # The front first, underneath: a grey staircase and a halo on its points.
-        front = pareto_front(points)
+        front = pareto_front(mine)
         xs = [max(e, ERROR_FLOOR) for e, _ in front]
         ys = [ms for _, ms in front]
         ax.step(xs, ys, where="post", color="0.55", lw=1.4, zorder=1)
@@ -170,7 +182,7 @@ def main():
                     zorder=4,
                 )
 
-        ax.axvline(REFERENCE_TOLERANCE, color="0.4", ls=":", lw=1, zorder=0)
+        ax.axvline(reference_tolerance, color="0.4", ls=":", lw=1, zorder=0)
         ax.set_xscale("log")
         ax.set_yscale("log")
         label_times(ax, [ms for _, ms in points])
@@ -220,7 +232,7 @@ def main():
     notes = [
         f"Each line runs through its tolerances from {loose:.0e} (right) to {tight:.0e} (left). "
         "Depth error: |t - t_ref| / box diagonal, mean over pixels hit by both; reference: "
-        f"reduced AA + interval Newton at {REFERENCE_TOLERANCE:.0e}, outward rounding,",
+        f"{reference} at {reference_tolerance:.0e}, outward rounding,",
         "proven hits and misses only. Hollow markers: some pixels hit by only one of the "
         "configuration and the reference. Pareto front: points no other point of the panel "
         "beats in both time and error. Time axes differ between panels.",

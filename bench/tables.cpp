@@ -25,17 +25,15 @@
 #include <rangecast/surfaces.hpp>
 
 #include "machine.hpp"
+#include "measure.hpp"
 
 using namespace rangecast;
 
 namespace {
 
-struct config {
-  const char* label;
-  arithmetic arith;
-  root_method method;
-  bool narrowing;
-};
+using bench::config;
+using bench::format;
+using bench::median;
 
 // The paper's nine columns, in its order, then reduced AA.
 constexpr int paper_columns = 9;
@@ -53,7 +51,16 @@ const std::vector<config> configs = {
     {"RAA bisection", arithmetic::raa, root_method::hybrid_bisection, true},
     {"RAA Brent", arithmetic::raa, root_method::hybrid_brent, true},
 };
-enum column { ia_pure, ia_bisection, ia_brent, aa_pure, aa_bisection, aa_brent, aa1_pure };
+enum column {
+  ia_pure,
+  ia_bisection,
+  ia_brent,
+  aa_pure,
+  aa_bisection,
+  aa_brent,
+  aa1_pure,
+  raa_pure = paper_columns
+};
 
 constexpr int rows = 9; // Table 1 order, as surfaces::for_each visits them
 constexpr double none = -1;
@@ -80,18 +87,6 @@ constexpr double paper_kevals[rows][6] = {
     {470, 157, 71, 57, 187, 148}, {242, 131, 87, 81, 203, 158},  {176, 131, 124, 118, 167, 160},
 };
 constexpr double paper_pixels = 64 * 64;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
 
 /// Three significant digits, no exponent for the sizes seen here.
 std::string figure(double v) {
@@ -139,19 +134,19 @@ public:
   }
 
   void print(std::ostream& out) const {
-    out << "### Table 2: time per " << size_ << "x" << size_ << " image\n\n"
+    out << "#### Table 2: time per " << size_ << "x" << size_ << " image\n\n"
         << "Each cell: ours in milliseconds, then the paper's in centiseconds (64x64, 166 MHz "
            "Pentium). ★ marks the fastest of the paper's nine columns in its row, ◊ an AA' pure "
            "time below IA pure's, + a reduced-AA time below the ★ one. — : the paper did not "
            "measure.\n\n";
     table2(out);
-    out << "\n### Table 3: interval evaluations per pixel, " << size_ << "x" << size_ << "\n\n"
-        << "Each cell: ours, then the paper's (its thousands per 64x64 image, divided by 4096). "
+    out << "\n#### Table 3: interval evaluations per pixel, " << size_ << "x" << size_ << "\n\n"
+        << "Each cell: ours, then the paper's (its thousands per 64x64 image, times 1000 / 4096). "
            "Hybrid bisection and Brent isolate roots identically, so they share one count.\n\n";
     table3(out);
-    out << "\n### Ratios, ours (paper's)\n\n";
+    out << "\n#### Ratios, ours (paper's), " << size_ << "x" << size_ << "\n\n";
     ratios(out);
-    out << "\n### Verdicts on the paper's findings, " << size_ << "x" << size_ << "\n\n";
+    out << "\n#### Verdicts on the paper's findings, " << size_ << "x" << size_ << "\n\n";
     verdicts(out);
   }
 
@@ -253,7 +248,7 @@ private:
       const auto& e = m_[r].evals_per_px;
       out << ' ' << format("%.2f", e[aa_pure] / e[ia_pure]) << " ("
           << format("%.2f", paper_kevals[r][2] / paper_kevals[r][0]) << ") | "
-          << format("%.2f", m_[r].ms[9] / m_[r].ms[aa_pure]) << " |\n";
+          << format("%.2f", m_[r].ms[raa_pure] / m_[r].ms[aa_pure]) << " |\n";
     }
   }
 
@@ -291,7 +286,7 @@ private:
     const auto paper_aa = where(time_.paper, best_is(aa_pure));
     const auto ours_aa = where(time_.ours, best_is(aa_pure));
     const auto raa_faster = where(time_.ours, [](const std::vector<double>& v) {
-      return v[paper_columns] < v[argmin(v, paper_columns)];
+      return v[raa_pure] < v[argmin(v, paper_columns)];
     });
     verdict(out, "AA pure is the best method on most surfaces.",
             "AA pure fastest on " + n(paper_aa) + of_rows + " (" + list_titles(paper_aa) + ")",
@@ -350,18 +345,23 @@ private:
     }
 
     // 5. AA' alone beats pure IA on complicated functions.
+    // The finding is about the rows the paper marks with ◊.
     const auto aa1_beats = [](const std::vector<double>& v) { return v[aa1_pure] < v[ia_pure]; };
     const auto paper_d = where(time_.paper, aa1_beats), ours_d = where(time_.ours, aa1_beats);
+    std::vector<std::string> marked;
+    std::size_t marked_ours = 0;
+    for (int r = 0; r < int(m_.size()); ++r)
+      if (paper_diamond[r]) {
+        marked.push_back(m_[r].title);
+        marked_ours += std::find(ours_d.begin(), ours_d.end(), m_[r].title) != ours_d.end();
+      }
     verdict(out, "Even AA' (no narrowing) beats pure IA on complicated functions.",
             "AA' pure below IA pure on " + list_titles(paper_d) +
-                " by its figures (it marks ◊ only on Double torus+ and Mitchell)",
-            list_titles(ours_d), [&] {
-              const auto named = [&](const char* t) {
-                return std::find(ours_d.begin(), ours_d.end(), t) != ours_d.end();
-              };
-              const int k = named("Double torus+") + named("Mitchell");
-              return k == 2 ? outcome::holds : k == 1 ? outcome::partly : outcome::fails;
-            }());
+                " by its figures (it marks ◊ on " + list_titles(marked) + ")",
+            list_titles(ours_d),
+            marked_ours == marked.size() ? outcome::holds
+            : marked_ours > 0            ? outcome::partly
+                                         : outcome::fails);
 
     // 7. Table 3: AA needs fewer evaluations than IA (deterministic, no timing noise).
     std::vector<std::string> paper_fewer, ours_fewer;
@@ -467,12 +467,9 @@ int main(int argc, char** argv) {
           render_options o;
           o.width = o.height = size;
           o.threads = threads;
-          o.arith = configs[c].arith;
-          o.method = configs[c].method;
-          o.narrowing = configs[c].narrowing;
           o.verify = false;
           o.domain = box_domain ? ray_domain::box : ray_domain::far_plane;
-          const frame f = render(surface, view, o);
+          const frame f = render(surface, view, configs[c].applied_to(o));
           if (rep >= 0) times[c].push_back(f.totals.seconds * 1e3);
           m.evals_per_px[c] =
               double(f.totals.stats.inclusion_evaluations()) / double(f.totals.pixels);
@@ -493,7 +490,7 @@ int main(int argc, char** argv) {
           const double kevals = paper ? paper_kevals[r][2 * (c / 3) + (c % 3 != 0)] : none;
           csv << size << ',' << m.title << ',' << configs[c].label << ',' << m.ms[c] << ','
               << m.evals_per_px[c] << ',' << m.points[c] << ',' << m.hits[c] << ','
-              << (cs == none ? "none" : figure(cs)) << ','
+              << (cs == none ? "none" : format("%g", cs)) << ','
               << (kevals == none ? "none" : format("%.4f", kevals * 1000 / paper_pixels)) << '\n';
         }
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -45,13 +46,20 @@ inline void write_image(oiio::ImageBuf& buf, const std::string& path, oiio::Type
 
 inline bool is_float_format(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  // std::tolower is undefined for negative chars: go through unsigned char.
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext == ".exr" || ext == ".hdr";
 }
 
 inline float to_srgb(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f;
+}
+
+/// The Rec. 709 luminance of a linear colour.
+inline float luma(const glm::vec3& linear) {
+  return glm::dot(linear, glm::vec3(0.2126f, 0.7152f, 0.0722f));
 }
 
 /// The colour image: linear floats for EXR, sRGB for 8-bit formats.
@@ -115,8 +123,7 @@ inline oiio::ImageBuf status_image(const frame& f) {
       const std::size_t k = std::size_t(j) * std::size_t(w) + std::size_t(i);
       glm::vec3 c = status_color(f.status[k]);
       if (f.status[k] != pixel_status::miss) {
-        const float brightness = glm::dot(f.color[k], glm::vec3(0.2126f, 0.7152f, 0.0722f));
-        c *= 0.55f + 0.45f * to_srgb(brightness);
+        c *= 0.55f + 0.45f * to_srgb(luma(f.color[k]));
       }
       bool near_singular = false;
       for (int dj = -1; dj <= 1; ++dj)

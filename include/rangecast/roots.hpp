@@ -41,10 +41,11 @@ enum class root_method {
 
 /// What is known of a reported root.
 enum class root_status {
-  verified,   ///< a root provably lies in the enclosure: a sign change of f at its ends,
-              ///< or an interval Newton inclusion
+  verified,   ///< a root provably lies in the enclosure: a sign change of f at its ends
+              ///< with a bounded inclusion between them (no pole), or an interval Newton
+              ///< inclusion
   tolerance,  ///< not excluded: the enclosure is narrower than the tolerance, but no
-              ///< root was proven (a double root, a near miss, a tangent ray)
+              ///< root was proven (a double root, a near miss, a tangent ray, a pole)
   resolution, ///< not excluded, and the enclosure cannot be split in floating point
   budget,     ///< the evaluation budget ran out: roots may lie anywhere in the enclosure
 };
