@@ -484,8 +484,8 @@ rounding_difference compare_roundings(const H& h, const Reference& reference, co
     for (int i = 0; i < o.width; ++i) {
       const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
       // Depths within the tolerance are the same hit: rounding moves the last digits.
-      const bool same_depth = out.depth[k] == none.depth[k] ||
-                              std::abs(out.depth[k] - none.depth[k]) <= tolerance;
+      const bool same_depth =
+          out.depth[k] == none.depth[k] || std::abs(out.depth[k] - none.depth[k]) <= tolerance;
       if (out.status[k] == none.status[k] && same_depth) continue;
       ++d.differ;
       const bool out_hit = out.status[k] != pixel_status::miss;
