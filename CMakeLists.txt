@@ -3,27 +3,51 @@ project(rangecast VERSION 0.1.0
   DESCRIPTION "Interval and affine arithmetic, root finders and a ray caster for implicit surfaces"
   LANGUAGES CXX)
 
-# Tests, examples and benchmarks build only when rangecast is the top-level
-# project, so add_subdirectory(rangecast) costs a user nothing.
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   set(rangecast_is_top_level ON)
 else()
   set(rangecast_is_top_level OFF)
 endif()
-option(RANGECAST_BUILD_TESTS "Build the tests" ${rangecast_is_top_level})
-option(RANGECAST_BUILD_EXAMPLES "Build the examples (needs OpenImageIO, CLI11)" ${rangecast_is_top_level})
-option(RANGECAST_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark, Boost)" ${rangecast_is_top_level})
+
+# The parts beyond the headers. AUTO (the default when rangecast is the
+# top-level project) builds a part if its dependencies are found and says
+# why not otherwise; ON requires them; OFF (the default under
+# add_subdirectory) skips the part. The library itself needs only CMake.
+if(rangecast_is_top_level)
+  set(rangecast_part_default AUTO)
+else()
+  set(rangecast_part_default OFF)
+endif()
+set(RANGECAST_BUILD_TESTS ${rangecast_part_default} CACHE STRING
+  "Build the tests: AUTO, ON or OFF (needs Catch2, GLM)")
+set(RANGECAST_BUILD_EXAMPLES ${rangecast_part_default} CACHE STRING
+  "Build the examples, rangecast-render among them: AUTO, ON or OFF (needs GLM, OpenImageIO, CLI11)")
+set(RANGECAST_BUILD_BENCHMARKS ${rangecast_part_default} CACHE STRING
+  "Build the benchmarks: AUTO, ON or OFF (needs GLM, OpenImageIO, CLI11, Google Benchmark, Boost)")
 option(RANGECAST_INSTALL "Generate the install target" ${rangecast_is_top_level})
+foreach(part TESTS EXAMPLES BENCHMARKS)
+  set_property(CACHE RANGECAST_BUILD_${part} PROPERTY STRINGS AUTO ON OFF)
+endforeach()
 
 include(GNUInstallDirs)
+include(cmake/parts.cmake)
 
 # ---- the library: header-only ----
+# rangecast::rangecast: number types, dual numbers, root finders (standard
+# library only). rangecast::raycast adds GLM for scene.hpp, raycast.hpp and
+# surfaces.hpp.
 add_library(rangecast INTERFACE)
 add_library(rangecast::rangecast ALIAS rangecast)
 target_compile_features(rangecast INTERFACE cxx_std_20)
 target_include_directories(rangecast INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+find_package(glm QUIET)
+add_library(rangecast_raycast INTERFACE)
+add_library(rangecast::raycast ALIAS rangecast_raycast)
+set_target_properties(rangecast_raycast PROPERTIES EXPORT_NAME raycast)
+target_link_libraries(rangecast_raycast INTERFACE rangecast glm::glm)
 
 # Warnings for our own targets only; users choose their own.
 add_library(rangecast_warnings INTERFACE)
@@ -33,24 +57,21 @@ if(rangecast_is_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_T
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Examples before tests: tests/ checks rangecast-render's command line if it is built.
-if(RANGECAST_BUILD_EXAMPLES)
-  add_subdirectory(examples)
-endif()
-if(RANGECAST_BUILD_TESTS)
+# Examples before tests: tests/ checks rangecast-render's command line if it
+# is built; benchmarks after tests: their smoke runs are tests.
+if(rangecast_is_top_level)
   enable_testing()
-  add_subdirectory(tests)
 endif()
-if(RANGECAST_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()
+rangecast_part(EXAMPLES examples)
+rangecast_part(TESTS tests)
+rangecast_part(BENCHMARKS bench)
 
 # ---- install: find_package(rangecast) after cmake --install ----
 if(RANGECAST_INSTALL)
   include(CMakePackageConfigHelpers)
   set(rangecast_cmake_dir ${CMAKE_INSTALL_DATADIR}/cmake/rangecast)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS rangecast EXPORT rangecast-targets)
+  install(TARGETS rangecast rangecast_raycast EXPORT rangecast-targets)
   install(EXPORT rangecast-targets NAMESPACE rangecast:: DESTINATION ${rangecast_cmake_dir})
   configure_package_config_file(cmake/rangecast-config.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/rangecast-config.cmake

@@ -1,7 +1,13 @@
 # Benchmarks: each binary prints the machine, the compiler and its flags, and
-# medians over repetitions. Never fast-math: machine.hpp refuses to build with it.
-find_package(benchmark REQUIRED)
-find_package(Boost 1.74 REQUIRED) # header-only: Boost.Interval, the reference
+# medians over repetitions. The headers refuse fast-math, which would make
+# both the enclosures and the timings meaningless.
+rangecast_find(benchmark)
+rangecast_find(Boost 1.74) # header-only: Boost.Interval, the reference
+rangecast_find(glm)
+rangecast_find(CLI11)
+rangecast_find(Threads)
+rangecast_find(OpenImageIO)
+include(${PROJECT_SOURCE_DIR}/cmake/mend-openimageio.cmake)
 
 # The flags the binary was built with, printed beside its timings.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" rangecast_build_type)
@@ -16,16 +22,11 @@ target_link_libraries(rangecast_bench_arith PRIVATE
 target_compile_definitions(rangecast_bench_arith PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
-# The image benchmarks: tables, accuracy, stability.
-find_package(glm REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Threads REQUIRED)
-
 # bench/tables: the paper's Tables 2 and 3 beside ours, with computed verdicts.
 add_executable(rangecast_bench_tables tables.cpp)
 set_target_properties(rangecast_bench_tables PROPERTIES OUTPUT_NAME tables)
 target_link_libraries(rangecast_bench_tables PRIVATE
-  rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads)
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_tables PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
@@ -33,23 +34,22 @@ target_compile_definitions(rangecast_bench_tables PRIVATE
 add_executable(rangecast_bench_accuracy accuracy.cpp)
 set_target_properties(rangecast_bench_accuracy PROPERTIES OUTPUT_NAME accuracy)
 target_link_libraries(rangecast_bench_accuracy PRIVATE
-  rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads)
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_accuracy PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
 # bench/stability: where point methods and ours fail; writes docs/stability.md and its pictures.
-include(${PROJECT_SOURCE_DIR}/cmake/find-openimageio.cmake)
 add_executable(rangecast_bench_stability stability.cpp)
 set_target_properties(rangecast_bench_stability PROPERTIES OUTPUT_NAME stability)
 target_include_directories(rangecast_bench_stability PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(rangecast_bench_stability PRIVATE
-  rangecast::rangecast rangecast_warnings glm::glm CLI11::CLI11 Threads::Threads
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads
   OpenImageIO::OpenImageIO)
 target_compile_definitions(rangecast_bench_stability PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
 # Smoke runs (tiny images, one repetition): every cell present and finite, no timing checks.
-if(RANGECAST_BUILD_TESTS)
+if(TARGET rangecast_tests)
   # Debian's python3 has matplotlib (scripts/setup); a pyenv python3 first on PATH may not.
   find_program(RANGECAST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   find_program(RANGECAST_PYTHON python3)

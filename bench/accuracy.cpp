@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     base.threads = threads;
     render_options reference_options = reference_config.applied_to(base);
     reference_options.tolerance = reference_tolerance;
-    const frame reference = render(surface, view, reference_options);
+    const frame reference = render<rounding::outward>(surface, view, reference_options);
     const auto reference_unverified =
         std::count_if(reference.status.begin(), reference.status.end(),
                       [](pixel_status s) { return !proven(s); });
@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
       for (cell& x : cells) {
         render_options o = configs[x.config].applied_to(base);
         o.tolerance = x.tolerance;
-        const frame f = render(surface, view, o);
+        const frame f = render<rounding::outward>(surface, view, o);
         if (rep >= 0) {
           x.ms.push_back(f.totals.seconds * 1e3);
           continue;

@@ -281,7 +281,7 @@ outcome judge_point(const problem& p, double t) {
 /// to within its width whatever its status; one that does not, with t past
 /// the first root, skipped it. A budget enclosure is everything not yet
 /// excluded, so a first root outside it was excluded: lost.
-outcome judge_ours(const problem& p, const root<double>& r) {
+outcome judge_ours(const problem& p, const root_estimate<double>& r) {
   if (std::isnan(r.t)) return outcome::error;
   const std::optional<double> first = p.first_root();
   const bool holds = holds_first_root(p, r.enclosure);
@@ -1035,7 +1035,8 @@ surface_report picture_surface(const S& surface, const fs::path& dir, int size, 
   rep.name = surface.name;
   rep.title = surface.title;
   const scene view = surface.view();
-  const frame base = render(surface, view, our_methods[aa_pure].applied_to(options(size, threads)));
+  const frame base = render<rounding::outward>(
+      surface, view, our_methods[aa_pure].applied_to(options(size, threads)));
   rep.totals = base.totals;
 
   // The render with the zoom window outlined, and the status picture.
@@ -1050,8 +1051,10 @@ surface_report picture_surface(const S& surface, const fs::path& dir, int size, 
 
   // Cost near the silhouette, IA and AA on one scale.
   const scene zoom = zoomed(view, size, rep.win);
-  const frame ia = render(surface, zoom, our_methods[ia_pure].applied_to(options(size, threads)));
-  const frame aa = render(surface, zoom, our_methods[aa_pure].applied_to(options(size, threads)));
+  const frame ia = render<rounding::outward>(
+      surface, zoom, our_methods[ia_pure].applied_to(options(size, threads)));
+  const frame aa = render<rounding::outward>(
+      surface, zoom, our_methods[aa_pure].applied_to(options(size, threads)));
   rep.cost_scale = std::max(*std::max_element(ia.cost.begin(), ia.cost.end()),
                             *std::max_element(aa.cost.begin(), aa.cost.end()));
   rep.ia_mean = mean_cost(ia);
@@ -1155,9 +1158,8 @@ rounding_study compare_roundings(const S& surface, const fs::path& dir, int size
       const config& m = our_methods[method];
       render_options o = m.applied_to(options(size, threads));
       o.tolerance = tolerance;
-      const frame outward = render(surface, surface.view(), o);
-      o.rounding = rounding_mode::none;
-      const frame none = render(surface, surface.view(), o);
+      const frame outward = render<rounding::outward>(surface, surface.view(), o);
+      const frame none = render<rounding::none>(surface, surface.view(), o);
       rounding_comparison c{study.title, m.label, tolerance};
       const double absolute = tolerance * surface.view().bounds.diagonal();
       const auto unverified = [](pixel_status s) {

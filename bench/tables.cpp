@@ -469,7 +469,7 @@ int main(int argc, char** argv) {
           o.threads = threads;
           o.verify = false;
           o.domain = box_domain ? ray_domain::box : ray_domain::far_plane;
-          const frame f = render(surface, view, configs[c].applied_to(o));
+          const frame f = render<rounding::outward>(surface, view, configs[c].applied_to(o));
           if (rep >= 0) times[c].push_back(f.totals.seconds * 1e3);
           m.evals_per_px[c] =
               double(f.totals.stats.inclusion_evaluations()) / double(f.totals.pixels);

@@ -1,18 +1,22 @@
-find_package(glm REQUIRED)
-include(${PROJECT_SOURCE_DIR}/cmake/find-openimageio.cmake)
-find_package(CLI11 REQUIRED)
-find_package(Threads REQUIRED)
+rangecast_find(glm)
+rangecast_find(OpenImageIO)
+include(${PROJECT_SOURCE_DIR}/cmake/mend-openimageio.cmake)
+rangecast_find(CLI11)
+rangecast_find(Threads)
 
 # The paper's dependency example: interval arithmetic only, no other dependency.
 add_executable(dependency dependency.cpp)
 target_link_libraries(dependency PRIVATE rangecast::rangecast rangecast_warnings)
 
-# The renderer: the Table 1 surfaces into image files.
-add_executable(rangecast-render render.cpp)
-target_link_libraries(rangecast-render PRIVATE rangecast::rangecast rangecast_warnings glm::glm
+# The renderer: the Table 1 surfaces into image files. Its ray casters are
+# compiled one arithmetic per translation unit (catalog_render.hpp).
+add_executable(rangecast-render render.cpp catalog_render_ia.cpp catalog_render_aa.cpp
+  catalog_render_raa.cpp)
+target_link_libraries(rangecast-render PRIVATE rangecast::raycast rangecast_warnings
   OpenImageIO::OpenImageIO CLI11::CLI11 Threads::Threads)
-install(TARGETS rangecast-render)
+# OPTIONAL: installing the library must not need the renderer built first.
+install(TARGETS rangecast-render OPTIONAL)
 
 # The README's examples, run by the tests.
 add_executable(quickstart quickstart.cpp)
-target_link_libraries(quickstart PRIVATE rangecast::rangecast rangecast_warnings glm::glm Threads::Threads)
+target_link_libraries(quickstart PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)

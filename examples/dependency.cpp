@@ -3,6 +3,7 @@
 // unrelated and returns [1, 9], eight times wider.
 #include <iostream>
 #include <rangecast/interval.hpp>
+#include <rangecast/io.hpp>
 
 int main() {
   using namespace rangecast;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include <rangecast/affine.hpp>
+#include <rangecast/io.hpp>
 #include <rangecast/raycast.hpp>
 #include <rangecast/roots.hpp>
 

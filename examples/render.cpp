@@ -22,6 +22,7 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include "catalog_render.hpp"
 #include "images.hpp"
 
 namespace fs = std::filesystem;
@@ -52,22 +53,43 @@ std::vector<std::string> surface_names() {
   return names;
 }
 
-/// "512" or "640x480", each side 1..16384.
+/// The largest side render() accepts.
+constexpr int max_side = 1 << 20;
+
+/// "512" or "640x480", each side 1..max_side.
 std::pair<int, int> parse_size(const std::string& text) {
   const auto bad = [&] {
-    return usage_error("--size must be N or WxH with positive integers up to 16384, got '" + text +
-                       "'");
+    return usage_error("--size must be N or WxH with positive integers up to " +
+                       std::to_string(max_side) + ", got '" + text + "'");
   };
   const auto side = [&](const std::string& s) {
-    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos)
+    if (s.empty() || s.size() > 7 || s.find_first_not_of("0123456789") != std::string::npos)
       throw bad();
     const int v = std::stoi(s);
-    if (v < 1 || v > 16384) throw bad();
+    if (v < 1 || v > max_side) throw bad();
     return v;
   };
   const auto x = text.find('x');
   if (x == std::string::npos) return {side(text), side(text)};
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
+/// Refuses, before any work, a size whose frame and images would not fit in
+/// this machine's memory: the frame's buffers, and the colour, cost and
+/// depth images made from it (about 3 x 4 floats a pixel, with one spare
+/// conversion buffer).
+void check_memory(int width, int height) {
+  const double pixels = double(width) * double(height);
+  const double bytes = pixels * double(frame::bytes_per_pixel + 4 * 3 * sizeof(float));
+  const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0 && bytes > 0.8 * memory) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "--size %dx%d needs about %.1f GiB for the frame and its images; this machine "
+                  "has %.1f GiB",
+                  width, height, bytes / double(1 << 30), memory / double(1 << 30));
+    throw usage_error(text);
+  }
 }
 
 /// Fails now, before any work, if path cannot be written: a known image
@@ -108,10 +130,10 @@ int run(int argc, char** argv) {
   surface_choices.push_back("all");
   const std::map<std::string, arithmetic> arithmetics{
       {"ia", arithmetic::ia}, {"aa", arithmetic::aa}, {"raa", arithmetic::raa}};
-  const std::map<std::string, root_method> methods{{"pure", root_method::pure},
-                                                   {"bisection", root_method::hybrid_bisection},
-                                                   {"brent", root_method::hybrid_brent},
-                                                   {"newton", root_method::hybrid_newton}};
+  std::map<std::string, root_method> methods;
+  for (const root_method m : {root_method::pure, root_method::hybrid_bisection,
+                              root_method::hybrid_brent, root_method::hybrid_newton})
+    methods.emplace(to_string(m), m);
   const std::map<std::string, rounding_mode> roundings{{"outward", rounding_mode::outward},
                                                        {"none", rounding_mode::none}};
   const std::map<std::string, ray_domain> domains{{"box", ray_domain::box},
@@ -120,13 +142,14 @@ int run(int argc, char** argv) {
   CLI::App app{"Ray casts implicit surfaces h(x,y,z) = 0 with interval and affine arithmetic\n"
                "(the surfaces of de Cusatis, de Figueiredo and Gattass, Table 1).",
                "rangecast-render"};
-  app.footer("Examples:\n"
-             "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
-             "  rangecast-render --list                 the catalog with its equations\n"
-             "  rangecast-render -s torus -a ia -o torus.png --heatmap torus-cost.png\n"
-             "  rangecast-render -s mitchell -a aa --method brent --size 1024 -o m.exr --depth "
-             "m-depth.exr\n"
-             "  rangecast-render -a aa --no-narrowing   the paper's AA' for every surface");
+  app.footer(
+      "Examples:\n"
+      "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
+      "  rangecast-render --list                 the catalog with its equations\n"
+      "  rangecast-render -s torus -a ia -o torus.png --heatmap torus-cost.png\n"
+      "  rangecast-render -s mitchell -a aa --method hybrid-brent --size 1024 -o m.exr --depth "
+      "m-depth.exr\n"
+      "  rangecast-render -a aa --no-narrowing   the paper's AA' for every surface");
   bool list = false, no_narrowing = false;
   std::string arith = "aa", method = "pure", rounding = "outward", domain = "box";
   double tolerance = s.render.tolerance;
@@ -137,7 +160,9 @@ int run(int argc, char** argv) {
   app.add_option("-a,--arithmetic", arith, "ia (interval), aa (affine), raa (reduced affine)")
       ->check(CLI::IsMember(arithmetics))
       ->capture_default_str();
-  app.add_option("-m,--method", method, "pure, bisection, brent or newton (the last three: hybrid)")
+  app.add_option("-m,--method", method,
+                 "pure (interval bisection), or a hybrid: derivative test, then classical "
+                 "bisection, Brent's method or interval Newton")
       ->check(CLI::IsMember(methods))
       ->capture_default_str();
   app.add_flag("--no-narrowing", no_narrowing,
@@ -187,6 +212,7 @@ int run(int argc, char** argv) {
   s.render.domain = domains.at(domain);
   s.render.narrowing = !no_narrowing;
   std::tie(s.render.width, s.render.height) = parse_size(s.size);
+  check_memory(s.render.width, s.render.height);
   if (!(tolerance > 0 && tolerance < 1))
     throw usage_error("--tolerance must be in (0, 1), relative to the box diagonal, got " +
                       std::to_string(tolerance));
@@ -223,7 +249,7 @@ int run(int argc, char** argv) {
     if (!all && name != s.surface) return;
     render_options o = s.render;
     o.progress = progress_for(name, s.quiet);
-    const frame f = render(surface, surface.view(), o);
+    const frame f = examples::render_catalog(name, o);
 
     const std::string image = all ? (fs::path(s.out_dir) / (name + ".png")).string() : s.output;
     oiio::ImageBuf color = color_image(f, is_float_format(image));

@@ -1,33 +1,68 @@
-find_package(Catch2 REQUIRED)
-find_package(glm REQUIRED)
-find_package(Threads REQUIRED)
+rangecast_find(Catch2)
+rangecast_find(glm)
+rangecast_find(Threads)
 
-# Catch2 v3 brings its own main; v2 (Debian 12) gets ours, built once.
+# One test binary from many small files (Catch2's own layout): no file
+# dominates the build, the two cores compile side by side, and each file is
+# a CTest test of its own, selected by Catch's filename tag. COST is each
+# file's seconds in the sanitizer build, so that ctest -j starts the long
+# ones first.
+set(rangecast_test_files
+  # file                     COST
+  rounding_test              1
+  interval_known_test        1
+  interval_edge_test         2
+  interval_random_test       4
+  affine_test                2
+  dual_test                  2
+  io_test                    1
+  headers_test               1
+  shared_api_interval_test   10
+  shared_api_affine_test     12
+  shared_api_affine_wide_test 14
+  shared_api_dual_test       12
+  roots_first_test           1
+  roots_domain_test          1
+  roots_all_test             1
+  roots_termination_test     2
+  roots_stats_test           1
+  roots_sphere_test          2
+  surfaces_test              1
+  raycast_test               4
+  raycast_catalog_test       6
+  stability_test             7)
+
+set(rangecast_test_sources)
+set(rangecast_test_names)
+set(rangecast_test_costs)
+list(LENGTH rangecast_test_files n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET rangecast_test_files ${i} name)
+  list(GET rangecast_test_files ${j} cost)
+  list(APPEND rangecast_test_sources ${name}.cpp)
+  list(APPEND rangecast_test_names ${name})
+  list(APPEND rangecast_test_costs ${cost})
+endforeach()
+
+add_executable(rangecast_tests ${rangecast_test_sources})
+target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)
+# Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
+# framework itself needs no sanitizer, and is the dearest file to compile
+# with one.
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
-  add_library(rangecast_test_main INTERFACE)
-  target_link_libraries(rangecast_test_main INTERFACE Catch2::Catch2WithMain)
+  target_link_libraries(rangecast_tests PRIVATE Catch2::Catch2WithMain)
 else()
-  add_library(rangecast_test_main STATIC catch_main.cpp)
-  target_link_libraries(rangecast_test_main PUBLIC Catch2::Catch2)
+  target_sources(rangecast_tests PRIVATE catch_main.cpp)
+  target_link_libraries(rangecast_tests PRIVATE Catch2::Catch2)
+  set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
 
-# One executable per header it mirrors, one CTest test per executable.
-function(rangecast_add_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE rangecast::rangecast rangecast_warnings rangecast_test_main)
-  add_test(NAME ${name} COMMAND ${name})
-endfunction()
-
-rangecast_add_test(rounding_test)
-rangecast_add_test(interval_test)
-rangecast_add_test(affine_test)
-rangecast_add_test(dual_test)
-rangecast_add_test(roots_test)
-rangecast_add_test(shared_api_test)
-rangecast_add_test(surfaces_test)
-target_link_libraries(surfaces_test PRIVATE glm::glm)
-rangecast_add_test(raycast_test)
-target_link_libraries(raycast_test PRIVATE glm::glm Threads::Threads)
+foreach(name cost IN ZIP_LISTS rangecast_test_names rangecast_test_costs)
+  add_test(NAME ${name} COMMAND rangecast_tests --filenames-as-tags "[#${name}]")
+  set_tests_properties(${name} PROPERTIES COST ${cost})
+endforeach()
 
 # rangecast-render's command line: bad inputs, a good run, --list, --help.
 # examples/ comes first in the top-level CMakeLists, so the target is known here.
@@ -36,17 +71,17 @@ if(TARGET rangecast-render)
   add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:rangecast-render>
     -DOIIOTOOL=${RANGECAST_OIIOTOOL} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+  set_tests_properties(cli PROPERTIES COST 17)
 endif()
 
-# The package as a user gets it: install + find_package, and add_subdirectory.
+# The package as a user gets it: install + find_package, and add_subdirectory;
+# the number types on a machine without GLM; the headers under -ffast-math.
 add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+set_tests_properties(package PROPERTIES COST 10)
 
 # The README's examples still compile and give their answers.
 if(TARGET quickstart)
   add_test(NAME quickstart COMMAND quickstart)
 endif()
-
-# Where methods fail (issue 7): each case of docs/stability.md, asserted.
-rangecast_add_test(stability_test)
-target_link_libraries(stability_test PRIVATE glm::glm Threads::Threads)

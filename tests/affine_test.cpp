@@ -8,6 +8,7 @@
 
 #include <rangecast/affine.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/io.hpp>
 
 #include "test_support.hpp"
 
@@ -460,19 +461,6 @@ TEST_CASE("degenerate inputs give entire or empty, never NaN", "[affine][degener
     }
     CHECK(n == long(xs.size() * (xs.size() * 6 + 13)));
   }
-}
-
-TEST_CASE("operator<< prints the form and its range", "[affine][io]") {
-  const noise_symbol s = noise_symbol::fresh();
-  std::ostringstream os;
-  os << aa(2, -1, s);
-  CHECK(os.str() == "2 - 1*e" + std::to_string(s.id()) + " +- 0 in [1, 3]");
-  std::ostringstream e;
-  e << aa::entire();
-  CHECK(e.str() == "0 +- inf in [-inf, inf]");
-  std::ostringstream c;
-  c << aa(0.5);
-  CHECK(c.str() == "0.5 +- 0 in [0.5, 0.5]");
 }
 
 // ---- threads ----

@@ -8,6 +8,7 @@
 #include <rangecast/affine.hpp>
 #include <rangecast/dual.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/io.hpp>
 
 #include "test_support.hpp"
 
@@ -318,13 +319,4 @@ TEST_CASE("dual: constants have derivative 0", "[dual][constants]") {
     CHECK(contains(d, 0.0));
     CHECK(width(d) <= 1e-300);
   }
-}
-
-TEST_CASE("dual: operator<< prints the value and the derivative", "[dual][io]") {
-  std::ostringstream os;
-  os << dd::variable(2.0) * 3.0;
-  CHECK(os.str() == "6 (d: 3)");
-  std::ostringstream is;
-  is << di::variable(iv(1, 2));
-  CHECK(is.str() == "[1, 2] (d: [1, 1])");
 }

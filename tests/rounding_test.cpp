@@ -85,12 +85,12 @@ private:
 };
 
 struct missing_libm {
-  static constexpr bool is_exact = true;
+  static constexpr bool encloses = true;
   static double down(double x) { return x; }
   static double up(double x) { return x; }
 };
 struct wrong_return_type {
-  static constexpr bool is_exact = true;
+  static constexpr bool encloses = true;
   static float down(double x) { return float(x); }
   static double up(double x) { return x; }
   static double down_libm(double x) { return x; }
@@ -199,8 +199,8 @@ TEMPLATE_TEST_CASE("rounding policies: outward steps away, none is the identity"
   using rounding::outward;
 
   SECTION("flags and the concept") {
-    static_assert(outward::is_exact);
-    static_assert(!none::is_exact);
+    static_assert(outward::encloses);
+    static_assert(!none::encloses);
     static_assert(rounding_policy<outward>);
     static_assert(rounding_policy<none>);
     static_assert(!rounding_policy<int>);

@@ -42,7 +42,7 @@ void for_each_search(double tolerance, Run&& run,
     using X = typename decltype(tag)::type;
     for (const root_method m : methods)
       for (const bool narrowing : {true, false}) {
-        if (!affine_type<X> && !narrowing) continue;
+        if (!affine_number<X> && !narrowing) continue;
         root_options o;
         o.tolerance = tolerance;
         o.method = m;
@@ -87,7 +87,7 @@ bool holds(const interval<double>& e, double v, double slack = 0) {
 
 double ulp(double v) { return std::nextafter(std::abs(v), INFINITY) - std::abs(v); }
 
-std::string show(const root<double>& r) {
+std::string show(const root_estimate<double>& r) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "t = %.17g, enclosure [%.17g, %.17g], %s%s", r.t,
                 r.enclosure.lower(), r.enclosure.upper(), to_string(r.status),
@@ -201,7 +201,7 @@ TEST_CASE("near-miss: rays closer than the tolerance that miss are never verifie
     for_each_search(tolerance, [&](auto tag, const root_options& o) {
       using X = typename decltype(tag)::type;
       const auto r = cast_ray<X>(surfaces::sphere{}, eye, tilted, 0.0, 6.0, o);
-      if constexpr (affine_type<X>) {
+      if constexpr (affine_number<X>) {
         CHECK_FALSE(r.root);
       } else {
         REQUIRE(r.root);
@@ -807,7 +807,7 @@ TEST_CASE("root-at-ends: roots exactly at t = 0 and at t = T are found",
   };
   for_each_search(tolerance, [&](auto tag, const root_options& o) {
     using X = typename decltype(tag)::type;
-    const auto check_end = [&](const std::optional<root<double>>& r, double a, double b,
+    const auto check_end = [&](const std::optional<root_estimate<double>>& r, double a, double b,
                                double end) {
       REQUIRE(r);
       INFO(show(*r));

@@ -1,7 +1,7 @@
 // tests/test_support.hpp: what the affine, dual and shared API tests share: a
 // portable seeded random source, and the nine implicit surfaces of the
-// paper's Table 1, written once as generic lambdas (double, long double,
-// interval, affine, dual), with their gradients derived by hand in long
+// paper's Table 1 (the catalog's, which run on double, long double,
+// interval, affine and dual) with their gradients derived by hand in long
 // double for the tests' references.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include <rangecast/scalar.hpp>
+#include <rangecast/surfaces.hpp>
 
 namespace rctest {
 
@@ -54,51 +55,18 @@ namespace table1 {
 
 using ld = long double;
 
-// ---- h(x, y, z), as in Table 1 ----
+// ---- h(x, y, z): the catalog's own call operators (surfaces.hpp), under
+// the names the tests use ----
 
-inline constexpr auto sphere = [](auto x, auto y, auto z) {
-  using rangecast::sqr;
-  return sqr(x) + sqr(y) + sqr(z) - 1;
-};
-inline constexpr auto drop = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  return 4 * (sqr(x) + sqr(y)) - (1 + z) * pow(1 - z, 3);
-};
-inline constexpr auto drop_expanded = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  return 4 * sqr(x) + 4 * sqr(y) - 1 + 2 * z - 2 * pow(z, 3) + pow(z, 4);
-};
-inline constexpr auto torus = [](auto x, auto y, auto z) {
-  using rangecast::sqr;
-  return sqr(sqr(x) + sqr(y) + sqr(z) - 1 - 0.25) - 4 * (sqr(x) + sqr(y));
-};
-inline constexpr auto double_torus = [](auto x, auto y, auto z) {
-  using rangecast::sqr;
-  return sqr(4 * sqr(x) * (1 - sqr(x)) - sqr(y)) + sqr(z) - 0.25;
-};
-inline constexpr auto double_torus_expanded = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  return 16 * pow(x, 4) - 32 * pow(x, 6) - 8 * sqr(x) * sqr(y) + 16 * pow(x, 8) +
-         8 * pow(x, 4) * sqr(y) + pow(y, 4) + sqr(z) - 0.25;
-};
-inline constexpr auto mitchell = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  return 4 * (pow(x, 4) + sqr(sqr(y) + sqr(z))) + 17 * sqr(x) * (sqr(y) + sqr(z)) -
-         20 * (sqr(x) + sqr(y) + sqr(z)) + 17;
-};
-inline constexpr auto six_peak = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  return sqr(3 * sqr(x) - sqr(y)) * sqr(y) - pow(sqr(x) + sqr(y), 4) - z;
-};
-inline constexpr auto steiner = [](auto x, auto y, auto z) {
-  using rangecast::sqr;
-  return sqr(x) * sqr(y) + sqr(y) * sqr(z) + sqr(z) * sqr(x) + x * y * z;
-};
+inline constexpr rangecast::surfaces::sphere sphere{};
+inline constexpr rangecast::surfaces::drop drop{};
+inline constexpr rangecast::surfaces::drop_plus drop_expanded{};
+inline constexpr rangecast::surfaces::torus torus{};
+inline constexpr rangecast::surfaces::double_torus double_torus{};
+inline constexpr rangecast::surfaces::double_torus_plus double_torus_expanded{};
+inline constexpr rangecast::surfaces::mitchell mitchell{};
+inline constexpr rangecast::surfaces::six_peak six_peak{};
+inline constexpr rangecast::surfaces::steiner steiner{};
 
 // ---- grad h, by hand (independent of rangecast::dual) ----
 

@@ -15,10 +15,11 @@
 //   in between: the oldest symbols stay tracked (inputs are created first),
 //        newer ones fold into d when a result would exceed N.
 // Cost: an operation is a linear merge of at most 2N terms; a form is
-// 16N + 32 bytes (double). Measured (bench/arith, Mitchell on a ray): N = 1
-// costs about 2.5 outward intervals, N = 16 about 3.7, for a range 3.4x and
-// 3.7x narrower; with the root finder's narrowing, N = 1 needs as few
-// evaluations as N = 16 on every Table 1 surface (bench/render).
+// 16N + 32 bytes (double: 48 for N = 1, 288 for N = 16). Measured
+// (bench/arith, Mitchell on a ray): N = 1 costs about 2.5 outward intervals,
+// N = 16 about 3.7, for a range 3.4x and 3.7x narrower; with the root
+// finder's narrowing, N = 1 needs as few evaluations as N = 16 on every
+// Table 1 surface (bench/tables, Table 3).
 // Limits: d has no identity, so x - x is exactly 0 only for the tracked
 // part; forms from different dynamically loaded copies of this header must
 // not be mixed (their symbol counters are separate).
@@ -32,11 +33,29 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <ostream>
+#include <utility>
 
 #include "interval.hpp"
 
 namespace rangecast {
+
+/// How a non-affine function f is replaced by alpha*x + zeta +- delta on the
+/// operand's range [a, b] (Stolfi and de Figueiredo 1997):
+namespace approx {
+/// alpha = the secant slope: the smallest delta, the tightest result on
+/// average, but the range may exceed IA's (and go negative for sqr).
+struct chebyshev {};
+/// alpha = the end slope of smaller magnitude: the range never exceeds IA's
+/// (up to rounding), keeping what correlation that slope carries.
+struct min_range {};
+} // namespace approx
+
+template <class A>
+concept approximation_policy =
+    std::same_as<A, approx::chebyshev> || std::same_as<A, approx::min_range>;
+
+template <std::floating_point T, std::size_t N, rounding_policy R, approximation_policy A>
+class affine;
 
 // ---- noise symbols ----
 
@@ -65,6 +84,8 @@ public:
   friend constexpr auto operator<=>(noise_symbol, noise_symbol) noexcept = default;
 
 private:
+  template <std::floating_point T, std::size_t N, rounding_policy R, approximation_policy A>
+  friend class affine;
   constexpr explicit noise_symbol(std::uint64_t id) noexcept : id_(id) {}
   static std::atomic<std::uint64_t>& blocks() noexcept {
     static std::atomic<std::uint64_t> counter{0};
@@ -72,28 +93,6 @@ private:
   }
   std::uint64_t id_ = 0;
 };
-
-/// How a non-affine function f is replaced by alpha*x + zeta +- delta on the
-/// operand's range [a, b] (Stolfi and de Figueiredo 1997):
-namespace approx {
-/// alpha = the secant slope: the smallest delta, the tightest result on
-/// average, but the range may exceed IA's (and go negative for sqr).
-struct chebyshev {};
-/// alpha = the end slope of smaller magnitude: the range never exceeds IA's
-/// (up to rounding), keeping what correlation that slope carries.
-struct min_range {};
-} // namespace approx
-
-template <class A>
-concept approximation_policy =
-    std::same_as<A, approx::chebyshev> || std::same_as<A, approx::min_range>;
-
-// Only the first n_ terms of a form are ever set or read; GCC's flow analysis
-// cannot see that bound through inlined loops and warns about the rest.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 
 /// An affine form with at most N tracked noise terms and a condensed error.
 ///
@@ -121,7 +120,7 @@ public:
     if constexpr (N <= 4) t_ = {}; // small forms copy whole: no indeterminate bytes
   }
 
-  // Copies move only the terms in use: a form of capacity 32 is 800 bytes,
+  // Copies move only the terms in use: a form of capacity 32 is 544 bytes,
   // and most hold a handful of terms. Small capacities copy whole.
   constexpr affine(const affine&) noexcept requires(N <= 4) = default;
   constexpr affine& operator=(const affine&) noexcept requires(N <= 4) = default;
@@ -135,13 +134,15 @@ public:
   }
 
   /// The constant c (no noise); a NaN or infinite c gives entire().
-  constexpr affine(T c) noexcept : x0_(c) {
+  constexpr affine(T c) noexcept : affine() {
+    x0_ = c;
     if (!(std::abs(c) < inf)) *this = entire();
   }
 
   /// center + radius * s: a form on a symbol you hold, so that you can read
   /// its coefficient in results (the root finder's parallelogram does).
-  affine(T center, T radius, noise_symbol s) noexcept : x0_(center) {
+  affine(T center, T radius, noise_symbol s) noexcept : affine() {
+    x0_ = center;
     if (!(std::abs(center) < inf && std::abs(radius) < inf)) {
       *this = entire();
     } else if (radius != 0 && s != noise_symbol{}) {
@@ -172,6 +173,11 @@ public:
   constexpr T error() const noexcept { return d_; }
   /// The number of tracked terms.
   constexpr std::size_t size() const noexcept { return n_; }
+  /// The i-th tracked term (i < size()) as (symbol, coefficient), in
+  /// symbol order.
+  constexpr std::pair<noise_symbol, T> term(std::size_t i) const noexcept {
+    return {noise_symbol(t_[i].id), t_[i].c};
+  }
   /// The coefficient on symbol s (0 if not tracked).
   constexpr T coefficient(noise_symbol s) const noexcept {
     for (std::uint32_t i = 0; i < n_; ++i)
@@ -215,7 +221,7 @@ public:
   friend affine operator+(const affine& x, T c) noexcept {
     affine z = x;
     z.x0_ = x.x0_ + c;
-    if constexpr (Rounding::is_exact) z.d_ = bound<5>(x.d_ + eps * std::abs(z.x0_));
+    if constexpr (Rounding::encloses) z.d_ = bound<5>(x.d_ + eps * std::abs(z.x0_));
     return z;
   }
   friend affine operator+(T c, const affine& x) noexcept { return x + c; }
@@ -253,14 +259,14 @@ public:
           shared += p;
           shared_abs += std::abs(p);
           const T ya = y0 * a, xb = x0 * b;
-          if constexpr (Rounding::is_exact) rounded += std::abs(ya) + std::abs(xb);
+          if constexpr (Rounding::encloses) rounded += std::abs(ya) + std::abs(xb);
           return ya + xb;
         });
     const T x0y0 = x0 * y0;
     z.x0_ = x0y0 + shared / 2;
     // The nonlinear part, plus the condensed terms times the other center.
     T e = x.radius() * y.radius() - shared_abs / 2 + std::abs(x0) * y.d_ + std::abs(y0) * x.d_;
-    if constexpr (Rounding::is_exact) {
+    if constexpr (Rounding::encloses) {
       // Each product and sum errs by u|result|; the shared sums by n u sum|x_i y_i|.
       e += eps * (rounded + z.abs_ + std::abs(x0y0) + std::abs(z.x0_) +
                   T(shared_count + 2) * shared_abs) +
@@ -301,7 +307,7 @@ public:
       z.x0_ = x0sq + half_r2;
       z.d_ = 0;
       T e = half_r2 + std::abs(two_x0) * x.d_;
-      if constexpr (Rounding::is_exact) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * tiny;
+      if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * tiny;
       z.add_new_error(bound<12>(e));
       return z;
     }
@@ -463,14 +469,6 @@ public:
   }
   friend bool possibly_ne(const affine& x, const affine& y) noexcept { return !certainly_eq(x, y); }
 
-  /// Prints "x0 + c1*e<id> ... +- d in [lo, hi]".
-  friend std::ostream& operator<<(std::ostream& os, const affine& x) {
-    os << x.x0_;
-    for (std::uint32_t i = 0; i < x.n_; ++i)
-      os << (x.t_[i].c < 0 ? " - " : " + ") << std::abs(x.t_[i].c) << "*e" << x.t_[i].id;
-    return os << " +- " << x.d_ << " in " << to_interval(x);
-  }
-
 private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
   static constexpr T eps = std::numeric_limits<T>::epsilon();
@@ -521,7 +519,7 @@ private:
   /// step would cost five times as much. 0 stays exactly 0.
   template <std::size_t K>
   static constexpr T bound(T v) noexcept {
-    if constexpr (Rounding::is_exact)
+    if constexpr (Rounding::encloses)
       return v * (T(1) + T(K) * eps);
     else
       return v;
@@ -559,7 +557,13 @@ private:
     if constexpr (N == 1) {
       // Reduced AA: at most one term each, nearly always the ray parameter's.
       if (x.n_ == y.n_ && (x.n_ == 0 || x.t_[0].id == y.t_[0].id)) [[likely]] {
-        const T c = x.n_ == 0 ? T(0) : both(x.t_[0].c, y.t_[0].c);
+        if (x.n_ == 0) {
+          z.n_ = 0;
+          z.abs_ = 0;
+          z.d_ = 0;
+          return;
+        }
+        const T c = both(x.t_[0].c, y.t_[0].c);
         z.t_[0] = {c, x.t_[0].id};
         z.n_ = c != 0;
         z.abs_ = std::abs(c);
@@ -621,7 +625,7 @@ private:
         [](T a, T b) { return Subtract ? a - b : a + b; });
     z.x0_ = Subtract ? x.x0_ - y.x0_ : x.x0_ + y.x0_;
     T d = z.d_ + x.d_ + y.d_;
-    if constexpr (Rounding::is_exact) d += eps * (z.abs_ + std::abs(z.x0_));
+    if constexpr (Rounding::encloses) d += eps * (z.abs_ + std::abs(z.x0_));
     z.d_ = bound<8>(d);
     return z;
   }
@@ -646,7 +650,7 @@ private:
     z.abs_ = abs_sum;
     z.x0_ = Divide ? x.x0_ / c : x.x0_ * c;
     T d = Divide ? x.d_ / std::abs(c) : x.d_ * std::abs(c);
-    if constexpr (Rounding::is_exact) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * tiny;
+    if constexpr (Rounding::encloses) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * tiny;
     z.d_ = bound<10>(d);
     return z;
   }
@@ -684,7 +688,7 @@ private:
     z.x0_ = ax0 + mid(residual);
     z.d_ = 0;
     T e = rad(residual) + std::abs(alpha) * x.d_;
-    if constexpr (Rounding::is_exact)
+    if constexpr (Rounding::encloses)
       e += eps * (abs_sum + std::abs(ax0) + std::abs(z.x0_)) + T(N + 2) * tiny;
     z.add_new_error(bound<10>(e));
     return z;
@@ -755,16 +759,12 @@ private:
   T d_ = 0;   // the condensed term, a bound
   T abs_ = 0; // sum |c_i| in round-to-nearest, so radius() is O(1)
   std::uint32_t n_ = 0;
-  struct term {
+  struct stored_term {
     T c;              // coefficient
     std::uint64_t id; // noise symbol
   };
-  std::array<term, N> t_; // sorted by id; only the first n_ are set
+  std::array<stored_term, N> t_; // sorted by id; only the first n_ are set
 };
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 /// Reduced AA (AF1/RAA): one tracked symbol, the ray parameter's.
 template <std::floating_point T = double>
@@ -772,7 +772,7 @@ using reduced_affine = affine<T, 1>;
 
 /// Satisfied by every affine<T, N, R, A>.
 template <class X>
-concept affine_type = requires {
+concept affine_number = requires {
   typename X::value_type;
   typename X::rounding_type;
   typename X::approximation;

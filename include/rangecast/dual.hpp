@@ -11,7 +11,6 @@
 #pragma once
 
 #include <concepts>
-#include <ostream>
 #include <type_traits>
 
 #include "scalar.hpp"
@@ -171,11 +170,6 @@ public:
   }
   friend constexpr bool possibly_ge(const dual& x, const dual& y) {
     return possibly_ge(x.v_, y.v_);
-  }
-
-  /// Prints "value (d: derivative)".
-  friend std::ostream& operator<<(std::ostream& os, const dual& x) {
-    return os << x.v_ << " (d: " << x.d_ << ')';
   }
 
 private:

@@ -14,7 +14,6 @@
 #include <concepts>
 #include <limits>
 #include <numbers>
-#include <ostream>
 
 #include "rounding.hpp"
 #include "scalar.hpp"
@@ -309,12 +308,6 @@ public:
     return !certainly_eq(x, y);
   }
 
-  /// Prints [lower, upper] at the stream's precision; "[empty]" for empty().
-  friend std::ostream& operator<<(std::ostream& os, const interval& x) {
-    if (x.is_empty()) return os << "[empty]";
-    return os << '[' << x.lo_ << ", " << x.hi_ << ']';
-  }
-
 private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
   static constexpr T max_finite = std::numeric_limits<T>::max();
@@ -411,7 +404,7 @@ using fast_interval = interval<T, rounding::none>;
 
 /// Satisfied by every interval<T, R>.
 template <class X>
-concept interval_type = requires {
+concept interval_number = requires {
   typename X::value_type;
   typename X::rounding_type;
 }

@@ -6,28 +6,34 @@
 // method, the normal from the gradient (dual numbers), two-sided Blinn-Phong
 // shading. Rows run on all cores; every pixel depends on its ray alone, so the
 // frame is bit-identical for any thread count. No file I/O here.
+//
+// render<X>(h, scene, options) compiles one ray caster, for the number type
+// X you name; render<rounding::outward>(h, scene, options) the three of one
+// rounding, picking the arithmetic from options.arith at run time;
+// render(h, scene, options) picks both at run time, and compiles all six.
 #pragma once
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <concepts>
+#include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <limits>
-#include <mutex>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "affine.hpp"
+#include "detail/parallel.hpp"
 #include "dual.hpp"
 #include "interval.hpp"
 #include "roots.hpp"
@@ -35,7 +41,7 @@
 
 namespace rangecast {
 
-/// The number type inclusions are computed in.
+/// The number type inclusions are computed in, chosen at run time.
 enum class arithmetic {
   ia,  ///< interval<double>
   aa,  ///< affine<double, 16>: full AA for every Table 1 surface's symbol count or near it
@@ -62,13 +68,42 @@ inline const char* to_string(arithmetic a) noexcept {
   return "?";
 }
 
+/// The number type that an arithmetic names under rounding policy R.
+template <arithmetic A, rounding_policy R = rounding::outward>
+using number_type_t = std::conditional_t<
+    A == arithmetic::ia, interval<double, R>,
+    std::conditional_t<A == arithmetic::aa, affine<double, 16, R>, affine<double, 1, R>>>;
+
+/// Calls f(std::type_identity<X>{}) for the X that a names under rounding R
+/// and returns what f returns: the run-time choice made a compile-time type,
+/// instantiating f for the three arithmetics of one rounding only.
+template <rounding_policy R, class F>
+decltype(auto) with_arithmetic(arithmetic a, F&& f) {
+  switch (a) {
+  case arithmetic::ia:
+    return f(std::type_identity<number_type_t<arithmetic::ia, R>>{});
+  case arithmetic::aa:
+    return f(std::type_identity<number_type_t<arithmetic::aa, R>>{});
+  case arithmetic::raa:
+    break;
+  }
+  return f(std::type_identity<number_type_t<arithmetic::raa, R>>{});
+}
+
+/// The same with the rounding chosen at run time too: all six types.
+template <class F>
+decltype(auto) with_arithmetic(arithmetic a, rounding_mode r, F&& f) {
+  if (r == rounding_mode::none) return with_arithmetic<rounding::none>(a, std::forward<F>(f));
+  return with_arithmetic<rounding::outward>(a, std::forward<F>(f));
+}
+
 struct render_options {
   int width = 512;
   int height = 512;
-  arithmetic arith = arithmetic::aa;
+  arithmetic arith = arithmetic::aa; ///< render(h, s, o) only; render<X> uses X
   root_method method = root_method::pure;
   bool narrowing = true; ///< AA's parallelogram (the paper's "AA"; false gives "AA'")
-  rounding_mode rounding = rounding_mode::outward;
+  rounding_mode rounding = rounding_mode::outward; ///< render(h, s, o) only; render<X> uses X's
   ray_domain domain = ray_domain::box;
   double tolerance = 1e-4; ///< root tolerance, relative to the box diagonal
   bool verify = true;      ///< prove hits where it is cheap (see root_options::verify)
@@ -115,6 +150,11 @@ struct frame {
   std::vector<pixel_status> status;
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
   render_totals totals;
+
+  /// The memory a frame takes per pixel, for estimates before a render.
+  static constexpr std::size_t bytes_per_pixel = sizeof(glm::vec3) + sizeof(double) +
+                                                 sizeof(std::uint32_t) + sizeof(pixel_status) +
+                                                 sizeof(std::uint8_t);
 };
 
 /// A camera's image plane for a width x height image: the frame, set up once,
@@ -142,10 +182,33 @@ inline glm::dvec3 ray_direction(const camera& c, int width, int height, int i, i
   return image_plane(c, width, height).direction(i, j);
 }
 
+/// h restricted to a ray: f(t) = h(origin + t dir), as generic as h, so that
+/// one restriction serves every number type of a root search.
+template <class H>
+struct along_ray {
+  const H& h;
+  glm::dvec3 origin, dir;
+
+  template <class V>
+  auto operator()(const V& t) const {
+    return h(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
+  }
+};
+
+/// A surface h(x, y, z) that render<X> can cast rays at: callable on three
+/// X, on three doubles and on three dual<double> (the normal).
+template <class H, class X>
+concept implicit_surface =
+    inclusion_number<X> && std::invocable<const H&, const X&, const X&, const X&> &&
+    std::invocable<const H&, double, double, double> && std::invocable < const H&,
+        const dual<double>
+&, const dual<double>&, const dual<double>& > ;
+
 /// The unit normal of h at p, from the gradient by dual numbers; nullopt where
 /// the gradient vanishes or is not finite (singular points, Steiner's axes).
+/// Out of line: one copy per surface, whichever number types render it.
 template <class H>
-std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
+RANGECAST_NOINLINE std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
   using d = dual<double>;
   const glm::dvec3 g(h(d::variable(p.x), d(p.y), d(p.z)).derivative(),
                      h(d(p.x), d::variable(p.y), d(p.z)).derivative(),
@@ -170,16 +233,15 @@ inline glm::dvec3 shade(const scene& s, glm::dvec3 normal, const glm::dvec3& dir
 template <class X, class H>
 first_root_result<double> cast_ray(const H& h, const glm::dvec3& origin, const glm::dvec3& dir,
                                    double t0, double t1, const root_options& options) {
-  const auto f = [&](const auto& t) {
-    return h(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
-  };
-  return first_root<X>(f, t0, t1, options);
+  return first_root<X>(along_ray<H>{h, origin, dir}, t0, t1, options);
 }
 
 namespace detail {
 
 inline void check(const render_options& o) {
-  constexpr int max_side = 1 << 15;
+  // Sides fit the image_plane's int arithmetic; the memory a size needs is
+  // the caller's to judge (frame::bytes_per_pixel), allocation failures say it.
+  constexpr int max_side = 1 << 20;
   if (o.width <= 0 || o.height <= 0 || o.width > max_side || o.height > max_side)
     throw std::invalid_argument("render: image size must be 1.." + std::to_string(max_side) +
                                 " per side, got " + std::to_string(o.width) + "x" +
@@ -205,25 +267,41 @@ inline void check(const scene& s) {
                                 std::to_string(s.view.fov_degrees));
 }
 
-template <class X, class H>
-frame render_with(const H& h, const scene& s, const render_options& o) {
-  const auto start = std::chrono::steady_clock::now();
+/// A frame of n pixels, every pixel a miss; says how much memory it wanted
+/// when there is not enough.
+inline frame blank_frame(const scene& s, int width, int height) {
   frame out;
-  out.width = o.width;
-  out.height = o.height;
-  const std::size_t n = std::size_t(o.width) * std::size_t(o.height);
-  out.color.assign(n, glm::vec3(s.background));
-  out.depth.assign(n, std::numeric_limits<double>::infinity());
-  out.cost.assign(n, 0);
-  out.status.assign(n, pixel_status::miss);
-  out.singular.assign(n, 0);
+  out.width = width;
+  out.height = height;
+  const std::size_t n = std::size_t(width) * std::size_t(height);
+  try {
+    out.color.assign(n, glm::vec3(s.background));
+    out.depth.assign(n, std::numeric_limits<double>::infinity());
+    out.cost.assign(n, 0);
+    out.status.assign(n, pixel_status::miss);
+    out.singular.assign(n, 0);
+  } catch (const std::bad_alloc&) {
+    throw std::length_error("render: a " + std::to_string(width) + "x" + std::to_string(height) +
+                            " frame needs " +
+                            std::to_string(double(n * frame::bytes_per_pixel) / (1 << 30)) +
+                            " GiB, more than could be allocated");
+  }
+  return out;
+}
 
+/// The root finder's settings for a render: the tolerance scaled to the box.
+inline root_options search_options(const scene& s, const render_options& o) {
   root_options ro;
   ro.tolerance = o.tolerance * s.bounds.diagonal();
   ro.method = o.method;
   ro.narrowing = o.narrowing;
   ro.verify = o.verify;
   ro.max_evaluations = o.max_evaluations;
+  return ro;
+}
+
+/// The paper's T: the distance from the eye to the box's farthest corner.
+inline double far_plane(const scene& s) {
   double far = 0;
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 c(corner & 1 ? s.bounds.hi.x : s.bounds.lo.x,
@@ -231,118 +309,101 @@ frame render_with(const H& h, const scene& s, const render_options& o) {
                        corner & 4 ? s.bounds.hi.z : s.bounds.lo.z);
     far = std::max(far, glm::length(c - s.view.eye));
   }
+  return far;
+}
 
-  const image_plane plane(s.view, o.width, o.height);
-  const auto render_row = [&](int j, root_stats& stats) {
-    for (int i = 0; i < o.width; ++i) {
-      const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
-      const glm::dvec3 dir = plane.direction(i, j);
-      double t0 = 0, t1 = far;
-      if (o.domain == ray_domain::box) {
-        const auto span = clip(s.bounds, s.view.eye, dir);
-        if (!span) continue;
-        std::tie(t0, t1) = *span;
-      }
-      const auto result = cast_ray<X>(h, s.view.eye, dir, t0, t1, ro);
-      stats += result.stats;
-      out.cost[k] =
-          std::uint32_t(std::min<std::size_t>(result.stats.inclusion_evaluations(), UINT32_MAX));
-      if (!result.root) continue;
-      const double t = result.root->t;
-      out.status[k] = pixel_status(1 + int(result.root->status));
-      out.depth[k] = t;
-      const glm::dvec3 p = s.view.eye + t * dir;
-      const auto normal = surface_normal(h, p);
-      out.singular[k] = !normal;
-      out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
-    }
-  };
-
-  // Rows go to whichever thread is free; each thread keeps its own counts.
-  // No more threads than rows; fewer if the system refuses more (any count
-  // gives the same frame).
-  const unsigned threads =
-      std::min(std::max(1u, o.threads ? o.threads : std::thread::hardware_concurrency()),
-               unsigned(o.height));
-  std::atomic<int> next_row{0}, rows_done{0};
-  std::vector<root_stats> stats(threads);
-  // The first exception of any thread stops the others and is rethrown here.
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto guarded = [&](auto&& body) {
-    try {
-      body();
-    } catch (...) {
-      const std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next_row = o.height;
-    }
-  };
-  const auto work = [&](unsigned w) {
-    guarded([&] {
-      for (int j; (j = next_row.fetch_add(1)) < o.height; ++rows_done)
-        render_row(j, stats[w]);
-    });
-  };
-  std::vector<std::thread> pool;
-  try {
-    for (unsigned w = 1; w < threads; ++w)
-      pool.emplace_back(work, w);
-  } catch (const std::system_error&) {
-  }
-  if (o.progress) {
-    // The calling thread reports progress and renders too, a row at a time.
-    guarded([&] {
-      for (int j; (j = next_row.fetch_add(1)) < o.height; ++rows_done) {
-        render_row(j, stats[0]);
-        o.progress(rows_done.load() + 1, o.height);
-      }
-    });
-  } else {
-    work(0);
-  }
-  for (auto& t : pool)
-    t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (o.progress) o.progress(o.height, o.height);
-
+/// Fills the totals from the per-pixel buffers and the workers' counts.
+inline void sum_up(frame& out, const std::vector<root_stats>& stats) {
   render_totals& totals = out.totals;
   for (const auto& st : stats)
     totals.stats += st;
-  totals.pixels = n;
-  for (std::size_t k = 0; k < n; ++k) {
+  totals.pixels = out.status.size();
+  for (std::size_t k = 0; k < totals.pixels; ++k) {
     ++totals.status_counts[int(out.status[k])];
     totals.singular_normals += out.singular[k];
   }
-  totals.hits = n - totals.status_counts[int(pixel_status::miss)];
-  totals.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
-}
-
-template <rounding_policy R, class H>
-frame render_rounded(const H& h, const scene& s, const render_options& o) {
-  switch (o.arith) {
-  case arithmetic::ia:
-    return render_with<interval<double, R>>(h, s, o);
-  case arithmetic::aa:
-    return render_with<affine<double, 16, R>>(h, s, o);
-  case arithmetic::raa:
-    return render_with<affine<double, 1, R>>(h, s, o);
-  }
-  throw std::invalid_argument("render: unknown arithmetic");
+  totals.hits = totals.pixels - totals.status_counts[int(pixel_status::miss)];
 }
 
 } // namespace detail
 
-/// Renders h = 0 as seen in scene s. Throws std::invalid_argument for a bad
-/// size or tolerance.
+/// Renders h = 0 as seen in scene s with inclusions of type X: one ray
+/// caster compiled, for X alone; options.arith and options.rounding are not
+/// read (X says both). Or, with a rounding policy for X
+/// (render<rounding::outward>), the arithmetic options.arith names under
+/// that rounding: three ray casters. h must be an implicit_surface for X; a
+/// callable of another shape is refused with one readable error. Throws
+/// std::invalid_argument for a bad size, tolerance or scene.
+template <class X, class H>
+frame render(const H& h, const scene& s, const render_options& o = {}) {
+  if constexpr (rounding_policy<X>) {
+    return with_arithmetic<X>(
+        o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
+  } else {
+    static_assert(
+        inclusion_number<X>,
+        "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
+        "or a rounding policy");
+    static_assert(!inclusion_number<X> || implicit_surface<H, X>,
+                  "rangecast::render<X>: h must be callable as h(x, y, z) with three arguments, on "
+                  "X, double and dual<double> alike (a generic lambda [](auto x, auto y, auto z))");
+    if constexpr (implicit_surface<H, X>) {
+      detail::check(o);
+      detail::check(s);
+      const auto start = std::chrono::steady_clock::now();
+      frame out = detail::blank_frame(s, o.width, o.height);
+      const root_options ro = detail::search_options(s, o);
+      const double far = detail::far_plane(s);
+      const image_plane plane(s.view, o.width, o.height);
+
+      const auto render_row = [&](int j, root_stats& stats) {
+        for (int i = 0; i < o.width; ++i) {
+          const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
+          const glm::dvec3 dir = plane.direction(i, j);
+          double t0 = 0, t1 = far;
+          if (o.domain == ray_domain::box) {
+            const auto span = clip(s.bounds, s.view.eye, dir);
+            if (!span) continue;
+            std::tie(t0, t1) = *span;
+          }
+          const auto result = cast_ray<X>(h, s.view.eye, dir, t0, t1, ro);
+          stats += result.stats;
+          out.cost[k] = std::uint32_t(
+              std::min<std::size_t>(result.stats.inclusion_evaluations(), UINT32_MAX));
+          if (!result.root) continue;
+          const double t = result.root->t;
+          out.status[k] = pixel_status(1 + int(result.root->status));
+          out.depth[k] = t;
+          const glm::dvec3 p = s.view.eye + t * dir;
+          const auto normal = surface_normal(h, p);
+          out.singular[k] = !normal;
+          out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
+        }
+      };
+
+      // Rows go to whichever thread is free; each worker keeps its own counts.
+      std::vector<root_stats> stats(detail::worker_count(o.height, o.threads));
+      detail::parallel_for(
+          o.height, o.threads, [&](int j, unsigned worker) { render_row(j, stats[worker]); },
+          o.progress);
+      detail::sum_up(out, stats);
+      out.totals.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return out;
+    } else {
+      return {};
+    }
+  }
+}
+
+/// Renders h = 0 as seen in scene s, with the arithmetic and rounding that
+/// options.arith and options.rounding name: a convenience that compiles all
+/// six ray casters (render<X> compiles one). Throws std::invalid_argument for
+/// a bad size, tolerance or scene.
 template <class H>
 frame render(const H& h, const scene& s, const render_options& options = {}) {
-  detail::check(options);
-  detail::check(s);
-  if (options.rounding == rounding_mode::none)
-    return detail::render_rounded<rounding::none>(h, s, options);
-  return detail::render_rounded<rounding::outward>(h, s, options);
+  if (options.rounding == rounding_mode::none) return render<rounding::none>(h, s, options);
+  return render<rounding::outward>(h, s, options);
 }
 
 } // namespace rangecast

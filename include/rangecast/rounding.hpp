@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "detail/config.hpp"
+
 namespace rangecast {
 
 // ---- bit-level neighbours of a floating-point number ----
@@ -63,7 +65,8 @@ namespace rounding {
 /// Every computed bound is widened outward: the library default, so that a
 /// plain interval<double> encloses the exact real result.
 struct outward {
-  static constexpr bool is_exact = true;
+  /// Results enclose the exact real result.
+  static constexpr bool encloses = true;
 
 private:
   template <class T>
@@ -87,14 +90,14 @@ public:
   /// infinite and NaN x take the bit-level path.
   template <std::floating_point T>
   static constexpr T down(T x) noexcept {
-    const T a = __builtin_fabs(x);
+    const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_down(x);
     return x - (a * phi<T> + eta<T>);
   }
   template <std::floating_point T>
   static constexpr T up(T x) noexcept {
-    const T a = __builtin_fabs(x);
+    const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_up(x);
     return x + (a * phi<T> + eta<T>);
@@ -116,7 +119,9 @@ public:
 /// exact value by rounding error. Use it to reproduce the paper's timings, or
 /// where a rendering glitch is an acceptable price.
 struct none {
-  static constexpr bool is_exact = false;
+  /// Results enclose the floating-point result of the formulas, not always
+  /// the exact real one.
+  static constexpr bool encloses = false;
   template <std::floating_point T>
   static constexpr T down(T x) noexcept {
     return x;
@@ -140,7 +145,7 @@ struct none {
 /// A rounding policy: static down/up maps for exact operations and for libm.
 template <class R>
 concept rounding_policy = requires(double x) {
-  { R::is_exact } -> std::convertible_to<bool>;
+  { R::encloses } -> std::convertible_to<bool>;
   { R::down(x) } -> std::same_as<double>;
   { R::up(x) } -> std::same_as<double>;
   { R::down_libm(x) } -> std::same_as<double>;

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <concepts>
 
+#include "detail/config.hpp"
+
 namespace rangecast {
 
 /// x^2. For the interval types sqr beats x*x: it knows both factors are equal.
@@ -22,11 +24,12 @@ constexpr T sqr(T x) noexcept {
 /// and no libm call. pow(x, 0) = 1 for every x, as std::pow.
 template <std::floating_point T>
 constexpr T pow(T x, int n) noexcept {
-  if (n < 0) return T(1) / pow(x, -n);
+  // |n| as unsigned: -INT_MIN does not fit in an int.
+  unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);
   T result = 1;
-  for (T base = x; n != 0; n >>= 1, base *= base)
-    if (n & 1) result *= base;
-  return result;
+  for (T base = x; m != 0; m >>= 1, base *= base)
+    if (m & 1) result *= base;
+  return n < 0 ? T(1) / result : result;
 }
 
 template <std::floating_point T>

@@ -1,5 +1,11 @@
-# Installs rangecast from BUILD_DIR into a scratch prefix, then builds and runs
-# the consumer twice: through find_package and through add_subdirectory.
+# The package as users get it. Run by CTest with BUILD_DIR (a configured
+# rangecast build), SOURCE_DIR and CXX (the compiler):
+# 1. rangecast configured with none of its optional dependencies (they turn
+#    their parts off) installs with CMake alone;
+# 2. from that prefix and from BUILD_DIR's install, and through
+#    add_subdirectory, consumers build and run: one that uses only the number
+#    types on a machine without GLM, one that renders;
+# 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason.
 set(work ${BUILD_DIR}/package-check)
 file(REMOVE_RECURSE ${work})
 function(run)
@@ -7,16 +13,51 @@ function(run)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
   endif()
+  set(run_output "${out}${err}" PARENT_SCOPE)
 endfunction()
+
+# 1. Nothing but CMake: every optional dependency hidden.
+set(hidden)
+foreach(package Catch2 glm OpenImageIO CLI11 benchmark Boost Threads)
+  list(APPEND hidden -DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON)
+endforeach()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${work}/bare -G Ninja ${hidden})
+foreach(part tests examples benchmarks)
+  if(NOT run_output MATCHES "not building the ${part}")
+    message(FATAL_ERROR "configuring without dependencies did not say the ${part} are off:\n${run_output}")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} --install ${work}/bare --prefix ${work}/bare-prefix)
+message(STATUS "configured and installed with CMake alone: ok")
+
+# 2. Consumers.
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${work}/prefix)
-foreach(mode find_package add_subdirectory)
-  if(mode STREQUAL find_package)
-    set(how -DCMAKE_PREFIX_PATH=${work}/prefix)
+foreach(mode bare-prefix prefix add_subdirectory no-glm)
+  set(how -DCONSUMER_RENDERS=ON)
+  if(mode STREQUAL add_subdirectory)
+    list(APPEND how -DRANGECAST_SOURCE_DIR=${SOURCE_DIR})
+  elseif(mode STREQUAL no-glm)
+    set(how -DCMAKE_PREFIX_PATH=${work}/bare-prefix -DCONSUMER_RENDERS=OFF
+      -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON)
   else()
-    set(how -DRANGECAST_SOURCE_DIR=${SOURCE_DIR})
+    list(APPEND how -DCMAKE_PREFIX_PATH=${work}/${mode})
   endif()
   run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package -B ${work}/${mode} -G Ninja ${how})
   run(${CMAKE_COMMAND} --build ${work}/${mode})
-  run(${work}/${mode}/consumer)
+  run(${work}/${mode}/numbers)
+  if(NOT mode STREQUAL no-glm)
+    run(${work}/${mode}/renders)
+  endif()
   message(STATUS "consumer via ${mode}: ok")
 endforeach()
+
+# 3. Flags that break enclosures are refused at compile time, with the reason.
+file(WRITE ${work}/fast.cpp "#include <rangecast/interval.hpp>\nint main() {}\n")
+foreach(flag -ffast-math -Ofast -ffinite-math-only -freciprocal-math -fno-signed-zeros)
+  execute_process(COMMAND ${CXX} -std=c++20 ${flag} -I${SOURCE_DIR}/include
+    -c ${work}/fast.cpp -o ${work}/fast.o RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT err MATCHES "rangecast: built with")
+    message(FATAL_ERROR "the headers compiled with ${flag}, or refused it without saying why:\n${err}")
+  endif()
+endforeach()
+message(STATUS "fast-math refused: ok")

@@ -1,7 +1,8 @@
-// Uses the installed (or added) headers the way a user would; exits 0 only
-// when the answers are right.
+// Uses the installed (or added) number types the way a user would (no GLM
+// needed); exits 0 only when the answers are right.
 #include <cmath>
 #include <iostream>
+#include <rangecast/io.hpp>
 #include <rangecast/affine.hpp>
 #include <rangecast/roots.hpp>
 

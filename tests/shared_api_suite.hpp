@@ -1,10 +1,13 @@
-// Tests for the shared API: one randomized containment suite run over every
-// number type (interval, affine at several capacities and both
-// approximations, dual over interval and affine). For every operation and
+// tests/shared_api_suite.hpp: the shared-API suite, one randomized
+// containment suite for every number type (interval, affine at several
+// capacities and both approximations, dual over interval and affine); each
+// shared_api_*_test.cpp runs it on a group of types. For every operation and
 // every Table 1 surface, the exact value at random points of the input boxes
 // (computed in long double) must lie in to_interval(result); for dual types
 // the derivative part must also enclose the true derivative. No bound is
 // ever NaN.
+#pragma once
+
 #include "catch.hpp"
 
 #include <rangecast/affine.hpp>
@@ -32,11 +35,6 @@ namespace {
 
 // ---- the number types under test ----
 
-using number_types =
-    std::tuple<rc::interval<double>, rc::interval<float>, rc::affine<double, 1>,
-               rc::affine<double, 4>, rc::affine<double, 32>,
-               rc::affine<double, 16, rc::rounding::outward, rc::approx::min_range>,
-               rc::dual<rc::interval<double>>, rc::dual<rc::affine<double, 8>>>;
 
 /// How to make a number of type X from a box [lo, hi] (for dual, with the
 /// derivative seed k), and whether it carries a derivative.
@@ -463,9 +461,12 @@ void run_surface_on_boxes(const S& s, std::uint64_t seed) {
 
 } // namespace
 
-// ---- the suites ----
+// ---- the suites, one function per TEST_CASE ----
 
-TEMPLATE_LIST_TEST_CASE("shared API: + - * / enclose", "[shared][arithmetic]", number_types) {
+namespace {
+
+template <class TestType>
+void suite_arithmetic() {
   using X = TestType;
   const auto xy = operands::x_y, xc = operands::x_c;
   const auto all = domain::all;
@@ -518,7 +519,8 @@ TEMPLATE_LIST_TEST_CASE("shared API: + - * / enclose", "[shared][arithmetic]", n
       [](ld, ld, ld, ld kx, ld) { return slope_is(-kx); });
 }
 
-TEMPLATE_LIST_TEST_CASE("shared API: sqr and pow enclose", "[shared][powers]", number_types) {
+template <class TestType>
+void suite_powers() {
   using X = TestType;
   run_op<X>(
       "sqr(x)", 31, operands::x, domain::all, [](X x, X, auto) { return sqr(x); },
@@ -532,8 +534,8 @@ TEMPLATE_LIST_TEST_CASE("shared API: sqr and pow enclose", "[shared][powers]", n
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("shared API: elementary functions enclose", "[shared][functions]",
-                        number_types) {
+template <class TestType>
+void suite_functions() {
   using X = TestType;
   const auto x = operands::x;
   run_op<X>(
@@ -574,20 +576,20 @@ TEMPLATE_LIST_TEST_CASE("shared API: elementary functions enclose", "[shared][fu
       });
 }
 
-TEMPLATE_LIST_TEST_CASE("shared API: Table 1 surfaces enclose along rays", "[shared][table1]",
-                        number_types) {
+template <class TestType>
+void suite_table1_rays() {
   std::uint64_t seed = 100;
   std::apply([&](const auto&... s) { (run_surface_on_rays<TestType>(s, seed++), ...); }, surfaces);
 }
 
-TEMPLATE_LIST_TEST_CASE("shared API: Table 1 surfaces enclose on boxes", "[shared][table1]",
-                        number_types) {
+template <class TestType>
+void suite_table1_boxes() {
   std::uint64_t seed = 200;
   std::apply([&](const auto&... s) { (run_surface_on_boxes<TestType>(s, seed++), ...); }, surfaces);
 }
 
-TEMPLATE_LIST_TEST_CASE("shared API: degenerate operands never give NaN", "[shared][degenerate]",
-                        number_types) {
+template <class TestType>
+void suite_degenerate() {
   using X = TestType;
   using N = number<X>;
   using T = typename N::scalar;
@@ -636,3 +638,26 @@ TEMPLATE_LIST_TEST_CASE("shared API: degenerate operands never give NaN", "[shar
   CHECK(t.nan_bounds == 0);
   CHECK(results == long(operands.size() * (operands.size() * 6 + 8 * 8 + 8 + 10 + 2)));
 }
+
+} // namespace
+
+/// Registers the suite's test cases for the types of one group.
+#define RANGECAST_SHARED_API_SUITE(group, types) \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): + - * / enclose", "[shared][arithmetic]", types) { \
+    suite_arithmetic<TestType>(); \
+  } \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): sqr and pow enclose", "[shared][powers]", types) { \
+    suite_powers<TestType>(); \
+  } \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): elementary functions enclose", "[shared][functions]", types) { \
+    suite_functions<TestType>(); \
+  } \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose along rays", "[shared][table1]", types) { \
+    suite_table1_rays<TestType>(); \
+  } \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose on boxes", "[shared][table1]", types) { \
+    suite_table1_boxes<TestType>(); \
+  } \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): degenerate operands never give NaN", "[shared][degenerate]", types) { \
+    suite_degenerate<TestType>(); \
+  }

@@ -1,0 +1,32 @@
+// rangecast/detail/config.hpp: what every rangecast header needs before
+// anything else: the refusal of compiler flags that silently break
+// enclosures, and the few compiler attributes the library uses.
+#pragma once
+
+// -ffast-math and its parts let the compiler assume there is no NaN or
+// infinity (so the checks that turn them into "entire" vanish), reassociate
+// or re-round operations (so an outward-rounded bound may land inside the
+// true range) and ignore the sign of zero (which the bit-level next_up
+// relies on). Any of them can turn "may hold a root" into "no root".
+#if defined(__FAST_MATH__)
+#error                                                                                             \
+    "rangecast: built with -ffast-math (or -Ofast), which drops NaN and infinity checks and re-rounds floating-point operations: interval and affine enclosures would no longer enclose. Build the code that includes rangecast without it."
+#elif defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error                                                                                             \
+    "rangecast: built with -ffinite-math-only, which removes the checks that turn NaN and infinity into 'entire': an overflow could then exclude a root. Build the code that includes rangecast without it."
+#elif defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
+#error                                                                                             \
+    "rangecast: built with -fassociative-math or -freciprocal-math, which re-round floating-point operations behind the outward rounding's back: enclosures would no longer enclose. Build the code that includes rangecast without them."
+#elif defined(__NO_SIGNED_ZEROS__)
+#error                                                                                             \
+    "rangecast: built with -fno-signed-zeros, which breaks the bit-level next_up/next_down at zero that outward rounding relies on. Build the code that includes rangecast without it."
+#endif
+
+// Cold paths (verification, sign tests, refinement) stay out of line, so
+// that each surface costs one copy of them per point type, not one per
+// call site: this halves the compile time of a render without slowing it.
+#if defined(_MSC_VER) && !defined(__clang__)
+#define RANGECAST_NOINLINE __declspec(noinline)
+#else
+#define RANGECAST_NOINLINE __attribute__((noinline))
+#endif

@@ -1,0 +1,63 @@
+// rangecast/detail/parallel.hpp: the one thread pool of rangecast: items
+// handed out in order to whichever thread is free, per-worker state without
+// locks, the first exception rethrown on the calling thread.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace rangecast::detail {
+
+/// The number of workers parallel_for uses for `count` items: `threads`
+/// (0: one per core), but no more than there are items, and at least one.
+inline unsigned worker_count(int count, unsigned threads) noexcept {
+  const unsigned wanted = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return std::max(1u, std::min(wanted, unsigned(std::max(count, 1))));
+}
+
+/// Runs body(item, worker) for every item in [0, count), worker in
+/// [0, worker_count(count, threads)), so that per-worker accumulators need
+/// no lock. The calling thread works too and, if progress is set, calls
+/// progress(items done, count) after each of its items and once at the end.
+/// If the system refuses a thread, fewer run (the result is the same). The
+/// first exception of any body stops the others and is rethrown here.
+template <class Body>
+void parallel_for(int count, unsigned threads, Body&& body,
+                  const std::function<void(int, int)>& progress = {}) {
+  const unsigned workers = worker_count(count, threads);
+  std::atomic<int> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&](unsigned worker, bool reports) {
+    try {
+      for (int item; (item = next.fetch_add(1)) < count;) {
+        body(item, worker);
+        const int finished = ++done;
+        if (reports) progress(finished, count);
+      }
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = count; // the others stop after their current item
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (unsigned w = 1; w < workers; ++w)
+      pool.emplace_back(work, w, false);
+  } catch (const std::system_error&) {
+  }
+  work(0, bool(progress));
+  for (auto& t : pool)
+    t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (progress) progress(count, count);
+}
+
+} // namespace rangecast::detail

@@ -1,0 +1,441 @@
+// rangecast/detail/root_search.hpp: the search behind first_root and
+// all_roots (include rangecast/roots.hpp, not this): a stack of pieces, the
+// range test, the paper's narrowing, the hybrid derivative test, candidates,
+// verification and refinement.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// Included by roots.hpp after the types this needs.
+
+namespace rangecast {
+
+namespace detail {
+
+/// Pending pieces, left half on top: inline for the usual depth, spilling to
+/// the heap only when a tolerance near 0 asks for very deep splitting.
+template <class T>
+class piece_stack {
+public:
+  struct piece {
+    T lo, hi;
+  };
+  bool empty() const noexcept { return size_ == 0; }
+  std::size_t size() const noexcept { return size_; }
+  void push(T lo, T hi) {
+    if (size_ < inline_.size())
+      inline_[size_] = {lo, hi};
+    else
+      spill_.push_back({lo, hi});
+    ++size_;
+  }
+  piece pop() noexcept {
+    --size_;
+    if (size_ < inline_.size()) return inline_[size_];
+    const piece p = spill_.back();
+    spill_.pop_back();
+    return p;
+  }
+
+private:
+  std::array<piece, 64> inline_;
+  std::vector<piece> spill_;
+  std::size_t size_ = 0;
+};
+
+// f on point types, out of line: these depend on f and the point type but
+// not on X, so a surface searched with several number types compiles each
+// once, and the search's hot loop stays small.
+
+/// F on the piece [lo, hi] as a point interval (lo = hi: one point).
+template <class P, class F>
+RANGECAST_NOINLINE P point_range(F& f, typename P::value_type lo, typename P::value_type hi) {
+  return to_interval(f(P(lo, hi)));
+}
+/// G = f' on [lo, hi], from dual numbers over point intervals.
+template <class P, class F>
+RANGECAST_NOINLINE P point_slope(F& f, typename P::value_type lo, typename P::value_type hi) {
+  return to_interval(f(dual<P>::variable(P(lo, hi))).derivative());
+}
+/// f at t in plain floating point (Brent, classical bisection).
+template <class T, class F>
+RANGECAST_NOINLINE T point_value(F& f, T t) {
+  return f(t);
+}
+/// G on X's piece, from dual<X> (the hybrid methods' monotonicity test).
+template <class X, class F>
+RANGECAST_NOINLINE auto slope_range(F& f, const X& x) {
+  return to_interval(f(dual<X>::variable(x)).derivative());
+}
+
+/// What a search does at points: sign tests, the verification of
+/// candidates, the refinement of bracketed roots. It depends on f and the
+/// point type P only, not on the search's number type X, so the number
+/// types of one rounding share one copy of it.
+template <class P, class F>
+class point_stage {
+  using T = typename P::value_type;
+  using point = P;
+
+public:
+  point_stage(F& f, T tolerance, const root_options& options)
+      : f_(f), tolerance_(tolerance), opt_(options) {}
+
+  root_stats& stats() noexcept { return stats_; }
+  const root_stats& stats() const noexcept { return stats_; }
+
+  static bool excludes_zero(const point& g) noexcept { return !g.is_empty() && !contains(g, T(0)); }
+
+  /// The sign of f at t from a point enclosure: 0 when it cannot be told,
+  /// or when f has no value at t (an empty enclosure, e.g. sqrt below its
+  /// domain: its lower bound +inf must not pass for a positive sign).
+  int sign_at(T t) {
+    ++stats_.point_evaluations;
+    const point v = point_range<point>(f_, t, t);
+    if (v.is_empty()) return 0;
+    return v.lower() > 0 ? 1 : (v.upper() < 0 ? -1 : 0);
+  }
+
+  /// A piece that could not be excluded, verified if asked; nullopt when
+  /// verification excludes it after all (on a monotone piece, equal end
+  /// signs prove there is no root). Signs prove nothing where f may have a
+  /// pole (an unbounded inclusion).
+  RANGECAST_NOINLINE std::optional<root_estimate<T>> candidate(T lo, T hi, root_status status,
+                                                               bool bounded) {
+    root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
+    if (opt_.verify && bounded) {
+      const int s_lo = sign_at(lo), s_hi = sign_at(hi);
+      const point g = point_slope<point>(f_, lo, hi);
+      ++stats_.g_evaluations;
+      r.unique = excludes_zero(g);
+      if (s_lo * s_hi < 0) {
+        r.status = root_status::verified;
+      } else if (r.unique && s_lo * s_hi > 0) {
+        return std::nullopt; // monotone without a sign change: a near miss, not a root
+      } else if (r.unique) {
+        // An end too close to 0 to sign: one interval Newton step decides.
+        switch (newton_step(lo, hi, g)) {
+        case newton::excluded:
+          return std::nullopt;
+        case newton::proven:
+          r.status = root_status::verified;
+          break;
+        case newton::unknown:
+          break;
+        }
+        r.enclosure = interval<T>(lo, hi);
+        r.t = std::midpoint(lo, hi);
+      }
+    }
+    return r;
+  }
+
+private:
+  enum class newton { excluded, proven, unknown };
+
+  /// N = m - F(m) / G: empty inside [lo, hi] means no root, inside the open
+  /// piece proves exactly one (G excludes 0).
+  newton newton_step(T& lo, T& hi, const point& g) {
+    const T m = std::midpoint(lo, hi);
+    ++stats_.point_evaluations;
+    const point n = point(m) - point_range<point>(f_, m, m) / g;
+    const point kept = intersect(n, point(lo, hi));
+    if (kept.is_empty()) return newton::excluded;
+    const bool inside = lo < n.lower() && n.upper() < hi;
+    lo = kept.lower();
+    hi = kept.upper();
+    return inside ? newton::proven : newton::unknown;
+  }
+
+public:
+  /// Refines the one root of a monotone piece whose end signs differ.
+  RANGECAST_NOINLINE root_estimate<T> refine(T lo, T hi, int s_lo) {
+    root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), root_status::verified, true};
+    if (opt_.method == root_method::hybrid_newton) {
+      newton_refine(lo, hi, r);
+      return r;
+    }
+    T a = lo, b = hi, estimate;
+    if (opt_.method == root_method::hybrid_brent) {
+      estimate = brent(a, b);
+    } else {
+      classical_bisection(a, b, s_lo);
+      estimate = std::midpoint(a, b);
+    }
+    r.t = estimate;
+    // The bracket's ends were signed in plain floating point. On the
+    // monotone piece the root lies after any point whose sign is s_lo's and
+    // before any point of the other sign, so each end a point enclosure
+    // confirms tightens its side of the proven piece (without verify the
+    // enclosure stays the proven piece).
+    if (a == lo && b == hi) return r;
+    if (opt_.verify) {
+      T enclosure_lo = lo, enclosure_hi = hi;
+      const auto tighten = [&](T x, int s) {
+        if (s == s_lo) enclosure_lo = std::max(enclosure_lo, x);
+        if (s == -s_lo) enclosure_hi = std::min(enclosure_hi, x);
+      };
+      for (const T end : {a, b}) {
+        const int s = sign_at(end);
+        tighten(end, s);
+        if (s == 0) { // f within rounding of 0 there (or exactly 0): try its neighbours
+          const T below = next_down(end), above = next_up(end);
+          if (lo <= below) tighten(below, sign_at(below));
+          if (above <= hi) tighten(above, sign_at(above));
+        }
+      }
+      r.enclosure = interval<T>(enclosure_lo, enclosure_hi);
+    }
+    return r;
+  }
+
+private:
+  /// Classical bisection on plain numbers: the bracket [a, b] keeps the sign
+  /// change (s_lo is the sign at a).
+  void classical_bisection(T& a, T& b, int s_lo) {
+    while (!(b - a < tolerance_)) {
+      const T m = std::midpoint(a, b);
+      if (!(a < m && m < b)) break;
+      ++stats_.point_evaluations;
+      const T fm = point_value(f_, m);
+      if (fm == 0) {
+        a = b = m;
+        break;
+      }
+      if ((fm > 0) == (s_lo > 0))
+        a = m;
+      else
+        b = m;
+    }
+  }
+
+  /// Brent's method (1973): inverse quadratic interpolation or the secant
+  /// step while they stay well inside the bracket, bisection otherwise; the
+  /// bracket [a, b] shrinks to the tolerance. Returns the best estimate.
+  T brent(T& a, T& b) {
+    T fa = point_value(f_, a), fb = point_value(f_, b);
+    stats_.point_evaluations += 2;
+    // Signs, not fa * fb < 0: the product underflows to 0 for tiny values.
+    if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0)))
+      return std::abs(fa) <= std::abs(fb) ? a : b; // rounding blurs the signs
+    T c = a, fc = fa; // c: the previous iterate, b: the best, bracket [b, c]
+    T step = b - a, last_step = step;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+      if ((fb > 0) == (fc > 0)) { // keep the root between b and c
+        c = a;
+        fc = fa;
+        step = last_step = b - a;
+      }
+      if (std::abs(fc) < std::abs(fb)) { // b is the best estimate
+        a = b, b = c, c = a;
+        fa = fb, fb = fc, fc = fa;
+      }
+      const T slack = 2 * std::numeric_limits<T>::epsilon() * std::abs(b) + tolerance_ / 2;
+      const T half = c / 2 - b / 2; // (c - b) / 2 overflows on a huge bracket
+      if (std::abs(half) <= slack || fb == 0) break;
+      if (std::abs(last_step) >= slack && std::abs(fa) > std::abs(fb)) {
+        // Interpolate: secant through a and b, or inverse quadratic through a, b, c.
+        T p, q;
+        const T s = fb / fa;
+        if (a == c) {
+          p = 2 * half * s;
+          q = 1 - s;
+        } else {
+          const T qa = fa / fc, rb = fb / fc;
+          p = s * (2 * half * qa * (qa - rb) - (b - a) * (rb - 1));
+          q = (qa - 1) * (rb - 1) * (s - 1);
+        }
+        if (p > 0) q = -q;
+        p = std::abs(p);
+        // Accept only a step well inside the bracket that shrinks fast enough.
+        if (2 * p < std::min(3 * half * q - std::abs(slack * q), std::abs(last_step * q))) {
+          last_step = step;
+          step = p / q;
+        } else {
+          step = last_step = half;
+        }
+      } else {
+        step = last_step = half;
+      }
+      a = b;
+      fa = fb;
+      b += std::abs(step) > slack ? step : (half > 0 ? slack : -slack);
+      fb = point_value(f_, b);
+      ++stats_.point_evaluations;
+    }
+    const T estimate = b;
+    if (c < b)
+      a = c;
+    else
+      a = b, b = c;
+    return estimate;
+  }
+
+  /// Interval Newton on a monotone piece with a sign change: each step keeps
+  /// the root; stop at the tolerance or when a step no longer helps.
+  void newton_refine(T lo, T hi, root_estimate<T>& r) {
+    while (!(hi - lo < tolerance_) && stats_.inclusion_evaluations() < opt_.max_evaluations) {
+      const point g = point_slope<point>(f_, lo, hi);
+      ++stats_.g_evaluations;
+      const T before = hi - lo;
+      // This G (on intervals) may be looser than X's, which proved the piece
+      // monotone: then no Newton step, and bisection below makes progress.
+      if (excludes_zero(g) && newton_step(lo, hi, g) == newton::excluded)
+        break;                       // only rounding can say so
+      if (!(hi - lo < before / 2)) { // slow or no step: bisect by sign instead
+        const T m = std::midpoint(lo, hi);
+        if (!(lo < m && m < hi)) break;
+        const int s = sign_at(m), s_lo = sign_at(lo);
+        if (s == 0 || s_lo == 0) break;
+        if (s == s_lo)
+          lo = m;
+        else
+          hi = m;
+      }
+    }
+    r.t = std::midpoint(lo, hi);
+    r.enclosure = interval<T>(lo, hi);
+  }
+
+  F& f_;
+  T tolerance_;
+  const root_options& opt_;
+  root_stats stats_;
+};
+
+/// The iterative search shared by first_root and all_roots.
+template <inclusion_number X, class F>
+class root_search {
+  using T = typename X::value_type;
+  using point = point_interval<X>;             // point enclosures of f
+  using safe = interval<T, rounding::outward>; // where a root must never be lost
+
+public:
+  root_search(F& f, T a, T b, const root_options& options)
+      : f_(f), a_(a), b_(b), opt_(options), points_(f, T(options.tolerance), options) {
+    if (!(std::abs(a) < inf && std::abs(b) < inf && a <= b))
+      throw std::invalid_argument("root search: the domain [" + std::to_string(a) + ", " +
+                                  std::to_string(b) + "] must be finite with a <= b");
+    if (!(options.tolerance >= 0))
+      throw std::invalid_argument("root search: the tolerance must be >= 0, got " +
+                                  std::to_string(options.tolerance));
+  }
+
+  const root_stats& stats() const noexcept { return points_.stats(); }
+
+  /// Runs the search, handing each root to emit(root) in increasing order
+  /// until emit returns false or the domain is exhausted.
+  template <class Emit>
+  void run(Emit emit) {
+    piece_stack<T> stack;
+    stack.push(a_, b_);
+    // One symbol for t serves every piece: forms of different pieces never meet.
+    const noise_symbol t_symbol = noise_symbol::fresh();
+    while (!stack.empty()) {
+      auto [lo, hi] = stack.pop();
+      if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
+        emit(root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget});
+        return;
+      }
+
+      // 1. The range test: no zero in F means no root in the piece.
+      const X fx = f_(variable(lo, hi, t_symbol));
+      ++stats_.f_evaluations;
+      if (!contains(to_interval(fx), T(0))) continue;
+      // A bounded inclusion means no pole in the piece: only then can a sign
+      // change prove a root (1/(t - 1) changes sign at t = 1 with no root).
+      bool bounded = to_interval(fx).is_bounded();
+      if constexpr (affine_number<X>) {
+        // AA turns an overflow anywhere into "entire"; IA keeps the bounded
+        // side, so where AA sees nothing it gets a second opinion.
+        if (!bounded) {
+          ++stats_.f_evaluations;
+          const point second = point_range<point>(f_, lo, hi);
+          if (!contains(second, T(0))) continue;
+          bounded = second.is_bounded();
+        }
+      }
+      if constexpr (affine_number<X>)
+        if (opt_.narrowing && !narrow(fx, t_symbol, lo, hi)) continue;
+
+      // 2. Small enough, or not splittable: a candidate.
+      const T m = std::midpoint(lo, hi);
+      const bool small = hi - lo < T(opt_.tolerance);
+      if (small || !(lo < m && m < hi)) {
+        const auto r = points_.candidate(
+            lo, hi, small ? root_status::tolerance : root_status::resolution, bounded);
+        if (r && !emit(*r)) return;
+        continue;
+      }
+
+      // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
+      if (opt_.method != root_method::pure && bounded) {
+        ++stats_.g_evaluations;
+        if (points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol)))) {
+          const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
+          if (s_lo * s_hi > 0) continue; // monotone, no sign change: no root
+          if (s_lo * s_hi < 0) {
+            if (!emit(points_.refine(lo, hi, s_lo))) return;
+            continue;
+          }
+          // A sign too close to 0 to tell: keep splitting.
+        }
+      }
+
+      // 4. Split, left half on top so that roots come out in order.
+      stack.push(m, hi);
+      stack.push(lo, m);
+      ++stats_.subdivisions;
+      stats_.max_depth = std::max(stats_.max_depth, stack.size());
+    }
+  }
+
+private:
+  static constexpr T inf = std::numeric_limits<T>::infinity();
+
+  /// t on [lo, hi] in X; for affine t0 + t1 e on the held symbol.
+  X variable(T lo, T hi, noise_symbol s) const {
+    if constexpr (affine_number<X>) {
+      const safe t(lo, hi);
+      return X(mid(t), lo == hi ? T(0) : rad(t), s);
+    } else {
+      return X(lo, hi);
+    }
+  }
+
+  /// The paper's Section 5: with t = t0 + t1 e and f = f0 + f1 e + (rest of
+  /// radius R), a zero needs |f0 + f1 e| <= R, so e lies in
+  /// [(-R - f0)/f1, (R - f0)/f1]. Computed in outward rounding whatever X
+  /// rounds with, so narrowing never loses a root. False: no root.
+  bool narrow(const X& fx, noise_symbol s, T& lo, T& hi) const {
+    const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
+    if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf) || f1 == 0) return true;
+    const safe e = intersect((safe(-r, r) - f0) / f1, safe(T(-1), T(1)));
+    if (e.is_empty()) return false;
+    const safe t(lo, hi);
+    const safe narrowed = intersect(mid(t) + (lo == hi ? T(0) : rad(t)) * e, t);
+    if (narrowed.is_empty()) return false;
+    lo = narrowed.lower();
+    hi = narrowed.upper();
+    return true;
+  }
+
+  F& f_;
+  T a_, b_;
+  const root_options& opt_;
+  point_stage<point, F> points_;
+  root_stats& stats_ = points_.stats();
+};
+
+} // namespace detail
+
+} // namespace rangecast

@@ -1,0 +1,22 @@
+// rangecast/rangecast.hpp: all of rangecast in one include.
+//
+// The number types, dual numbers and root finders need only the standard
+// library; scene.hpp, raycast.hpp and surfaces.hpp need GLM. Include the
+// headers one by one to pay for less:
+//   interval.hpp affine.hpp dual.hpp   number types (scalar.hpp: the same API on double)
+//   roots.hpp                          first_root, all_roots
+//   scene.hpp raycast.hpp              box, camera, light; render()
+//   surfaces.hpp                       the paper's Table 1
+//   io.hpp                             operator<< for the number types
+#pragma once
+
+#include "affine.hpp"
+#include "dual.hpp"
+#include "interval.hpp"
+#include "io.hpp"
+#include "raycast.hpp"
+#include "roots.hpp"
+#include "rounding.hpp"
+#include "scalar.hpp"
+#include "scene.hpp"
+#include "surfaces.hpp"
