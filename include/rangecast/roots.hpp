@@ -205,10 +205,7 @@ first_root(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_doubl
   first_root_result<detail::value_type_or_double<X>> result;
   if constexpr (root_function<F, X>) {
     detail::root_search<X, std::remove_reference_t<F>> search(f, a, b, options);
-    search.run([&](const auto& r) {
-      result.root = r;
-      return false;
-    });
+    result.root = search.next();
     result.stats = search.stats();
   }
   return result;
@@ -235,21 +232,20 @@ all_roots(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_double
   all_roots_result<detail::value_type_or_double<X>> result;
   if constexpr (root_function<F, X>) {
     detail::root_search<X, std::remove_reference_t<F>> search(f, a, b, options);
-    search.run([&](const auto& r) {
-      auto& roots = result.roots;
+    auto& roots = result.roots;
+    while (const auto r = search.next()) {
       // A root on a split point shows up in both halves: merge what touches.
-      if (!roots.empty() && r.enclosure.lower() <= roots.back().enclosure.upper()) {
+      if (!roots.empty() && r->enclosure.lower() <= roots.back().enclosure.upper()) {
         auto& last = roots.back();
-        last.enclosure = hull(last.enclosure, r.enclosure);
+        last.enclosure = hull(last.enclosure, r->enclosure);
         last.t = mid(last.enclosure);
-        if (r.status == root_status::verified || r.status == root_status::budget)
-          last.status = r.status;
+        if (r->status == root_status::verified || r->status == root_status::budget)
+          last.status = r->status;
         last.unique = false;
       } else {
-        roots.push_back(r);
+        roots.push_back(*r);
       }
-      return true;
-    });
+    }
     result.stats = search.stats();
   }
   return result;

@@ -52,25 +52,32 @@ private:
   std::size_t size_ = 0;
 };
 
-// f on point types, out of line: these depend on f and the point type but
-// not on X, so a surface searched with several number types compiles each
-// once, and the search's hot loop stays small.
+/// f on the point type P, seen through three plain function pointers: the
+/// point stage below is then compiled once per P, not once per function
+/// searched. (An indirect call costs a nanosecond; these are the cold
+/// paths, once or a few times per root.)
+template <class P>
+struct point_function {
+  using T = typename P::value_type;
+  void* f;
+  P (*range)(void* f, T lo, T hi); ///< F on [lo, hi] as a point interval (lo = hi: one point)
+  P (*slope)(void* f, T lo, T hi); ///< G = f' on [lo, hi], from dual<P>
+  T (*value)(void* f, T t);        ///< f(t) in plain floating point (Brent, bisection)
 
-/// F on the piece [lo, hi] as a point interval (lo = hi: one point).
-template <class P, class F>
-RANGECAST_NOINLINE P point_range(F& f, typename P::value_type lo, typename P::value_type hi) {
-  return to_interval(f(P(lo, hi)));
-}
-/// G = f' on [lo, hi], from dual numbers over point intervals.
-template <class P, class F>
-RANGECAST_NOINLINE P point_slope(F& f, typename P::value_type lo, typename P::value_type hi) {
-  return to_interval(f(dual<P>::variable(P(lo, hi))).derivative());
-}
-/// f at t in plain floating point (Brent, classical bisection).
-template <class T, class F>
-RANGECAST_NOINLINE T point_value(F& f, T t) {
-  return f(t);
-}
+  template <class F>
+  static point_function of(F& f) {
+    return {const_cast<void*>(static_cast<const void*>(&f)),
+            [](void* g, T lo, T hi) -> P { return to_interval((*static_cast<F*>(g))(P(lo, hi))); },
+            [](void* g, T lo, T hi) -> P {
+              return to_interval((*static_cast<F*>(g))(dual<P>::variable(P(lo, hi))).derivative());
+            },
+            [](void* g, T t) -> T { return (*static_cast<F*>(g))(t); }};
+  }
+  P range_on(T lo, T hi) const { return range(f, lo, hi); }
+  P slope_on(T lo, T hi) const { return slope(f, lo, hi); }
+  T at(T t) const { return value(f, t); }
+};
+
 /// G on X's piece, from dual<X> (the hybrid methods' monotonicity test).
 template <class X, class F>
 RANGECAST_NOINLINE auto slope_range(F& f, const X& x) {
@@ -78,16 +85,15 @@ RANGECAST_NOINLINE auto slope_range(F& f, const X& x) {
 }
 
 /// What a search does at points: sign tests, the verification of
-/// candidates, the refinement of bracketed roots. It depends on f and the
-/// point type P only, not on the search's number type X, so the number
-/// types of one rounding share one copy of it.
-template <class P, class F>
+/// candidates, the refinement of bracketed roots. It depends on the point
+/// type P only, so every search of one rounding shares one copy of it.
+template <class P>
 class point_stage {
   using T = typename P::value_type;
   using point = P;
 
 public:
-  point_stage(F& f, T tolerance, const root_options& options)
+  point_stage(point_function<P> f, T tolerance, const root_options& options)
       : f_(f), tolerance_(tolerance), opt_(options) {}
 
   root_stats& stats() noexcept { return stats_; }
@@ -95,12 +101,15 @@ public:
 
   static bool excludes_zero(const point& g) noexcept { return !g.is_empty() && !contains(g, T(0)); }
 
+  /// F on [lo, hi] as a point interval.
+  point evaluate(T lo, T hi) const { return f_.range_on(lo, hi); }
+
   /// The sign of f at t from a point enclosure: 0 when it cannot be told,
   /// or when f has no value at t (an empty enclosure, e.g. sqrt below its
   /// domain: its lower bound +inf must not pass for a positive sign).
   int sign_at(T t) {
     ++stats_.point_evaluations;
-    const point v = point_range<point>(f_, t, t);
+    const point v = f_.range_on(t, t);
     if (v.is_empty()) return 0;
     return v.lower() > 0 ? 1 : (v.upper() < 0 ? -1 : 0);
   }
@@ -114,7 +123,7 @@ public:
     root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
     if (opt_.verify && bounded) {
       const int s_lo = sign_at(lo), s_hi = sign_at(hi);
-      const point g = point_slope<point>(f_, lo, hi);
+      const point g = f_.slope_on(lo, hi);
       ++stats_.g_evaluations;
       r.unique = excludes_zero(g);
       if (s_lo * s_hi < 0) {
@@ -147,7 +156,7 @@ private:
   newton newton_step(T& lo, T& hi, const point& g) {
     const T m = std::midpoint(lo, hi);
     ++stats_.point_evaluations;
-    const point n = point(m) - point_range<point>(f_, m, m) / g;
+    const point n = point(m) - f_.range_on(m, m) / g;
     const point kept = intersect(n, point(lo, hi));
     if (kept.is_empty()) return newton::excluded;
     const bool inside = lo < n.lower() && n.upper() < hi;
@@ -206,7 +215,7 @@ private:
       const T m = std::midpoint(a, b);
       if (!(a < m && m < b)) break;
       ++stats_.point_evaluations;
-      const T fm = point_value(f_, m);
+      const T fm = f_.at(m);
       if (fm == 0) {
         a = b = m;
         break;
@@ -222,7 +231,7 @@ private:
   /// step while they stay well inside the bracket, bisection otherwise; the
   /// bracket [a, b] shrinks to the tolerance. Returns the best estimate.
   T brent(T& a, T& b) {
-    T fa = point_value(f_, a), fb = point_value(f_, b);
+    T fa = f_.at(a), fb = f_.at(b);
     stats_.point_evaluations += 2;
     // Signs, not fa * fb < 0: the product underflows to 0 for tiny values.
     if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0)))
@@ -269,7 +278,7 @@ private:
       a = b;
       fa = fb;
       b += std::abs(step) > slack ? step : (half > 0 ? slack : -slack);
-      fb = point_value(f_, b);
+      fb = f_.at(b);
       ++stats_.point_evaluations;
     }
     const T estimate = b;
@@ -284,7 +293,7 @@ private:
   /// the root; stop at the tolerance or when a step no longer helps.
   void newton_refine(T lo, T hi, root_estimate<T>& r) {
     while (!(hi - lo < tolerance_) && stats_.inclusion_evaluations() < opt_.max_evaluations) {
-      const point g = point_slope<point>(f_, lo, hi);
+      const point g = f_.slope_on(lo, hi);
       ++stats_.g_evaluations;
       const T before = hi - lo;
       // This G (on intervals) may be looser than X's, which proved the piece
@@ -306,7 +315,7 @@ private:
     r.enclosure = interval<T>(lo, hi);
   }
 
-  F& f_;
+  point_function<P> f_;
   T tolerance_;
   const root_options& opt_;
   root_stats stats_;
@@ -321,30 +330,29 @@ class root_search {
 
 public:
   root_search(F& f, T a, T b, const root_options& options)
-      : f_(f), a_(a), b_(b), opt_(options), points_(f, T(options.tolerance), options) {
+      : f_(f), a_(a), b_(b), opt_(options),
+        points_(point_function<point>::of(f), T(options.tolerance), options) {
     if (!(std::abs(a) < inf && std::abs(b) < inf && a <= b))
       throw std::invalid_argument("root search: the domain [" + std::to_string(a) + ", " +
                                   std::to_string(b) + "] must be finite with a <= b");
     if (!(options.tolerance >= 0))
       throw std::invalid_argument("root search: the tolerance must be >= 0, got " +
                                   std::to_string(options.tolerance));
+    stack_.push(a, b);
   }
 
   const root_stats& stats() const noexcept { return points_.stats(); }
 
-  /// Runs the search, handing each root to emit(root) in increasing order
-  /// until emit returns false or the domain is exhausted.
-  template <class Emit>
-  void run(Emit emit) {
-    piece_stack<T> stack;
-    stack.push(a_, b_);
-    // One symbol for t serves every piece: forms of different pieces never meet.
-    const noise_symbol t_symbol = noise_symbol::fresh();
+  /// The next root in increasing order; nullopt once the domain is
+  /// exhausted. A budget root is the last one.
+  std::optional<root_estimate<T>> next() {
+    auto& stack = stack_;
+    const noise_symbol t_symbol = t_symbol_;
     while (!stack.empty()) {
       auto [lo, hi] = stack.pop();
       if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
-        emit(root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget});
-        return;
+        stack = {};
+        return root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget};
       }
 
       // 1. The range test: no zero in F means no root in the piece.
@@ -359,7 +367,7 @@ public:
         // side, so where AA sees nothing it gets a second opinion.
         if (!bounded) {
           ++stats_.f_evaluations;
-          const point second = point_range<point>(f_, lo, hi);
+          const point second = points_.evaluate(lo, hi);
           if (!contains(second, T(0))) continue;
           bounded = second.is_bounded();
         }
@@ -373,7 +381,7 @@ public:
       if (small || !(lo < m && m < hi)) {
         const auto r = points_.candidate(
             lo, hi, small ? root_status::tolerance : root_status::resolution, bounded);
-        if (r && !emit(*r)) return;
+        if (r) return r;
         continue;
       }
 
@@ -383,10 +391,7 @@ public:
         if (points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol)))) {
           const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
           if (s_lo * s_hi > 0) continue; // monotone, no sign change: no root
-          if (s_lo * s_hi < 0) {
-            if (!emit(points_.refine(lo, hi, s_lo))) return;
-            continue;
-          }
+          if (s_lo * s_hi < 0) return points_.refine(lo, hi, s_lo);
           // A sign too close to 0 to tell: keep splitting.
         }
       }
@@ -397,6 +402,7 @@ public:
       ++stats_.subdivisions;
       stats_.max_depth = std::max(stats_.max_depth, stack.size());
     }
+    return std::nullopt;
   }
 
 private:
@@ -432,8 +438,11 @@ private:
   F& f_;
   T a_, b_;
   const root_options& opt_;
-  point_stage<point, F> points_;
+  point_stage<point> points_;
   root_stats& stats_ = points_.stats();
+  piece_stack<T> stack_;
+  // One symbol for t serves every piece: forms of different pieces never meet.
+  noise_symbol t_symbol_ = noise_symbol::fresh();
 };
 
 } // namespace detail
