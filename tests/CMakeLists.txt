@@ -22,6 +22,7 @@ set(rangecast_test_files
   shared_api_affine_wide_test 14
   shared_api_dual_test       12
   roots_first_test           1
+  roots_edge_test            1
   roots_domain_test          1
   roots_all_test             1
   roots_termination_test     2
@@ -48,6 +49,9 @@ endforeach()
 
 add_executable(rangecast_tests ${rangecast_test_sources})
 target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)
+# The tests check what the code computes, not how fast: -O2 builds them in
+# three quarters of -O3's time (the benchmarks keep -O3).
+target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O2>)
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.

@@ -467,6 +467,13 @@ TEST_CASE("scalar overloads share the API", "[interval][scalar]") {
   CHECK(pow(2.0, -2) == 0.25);
   CHECK(pow(0.0, 0) == 1.0);
   CHECK(pow(5.0, 1) == 5.0);
+  // The extreme exponents: |INT_MIN| does not fit in an int (UBSan watches).
+  CHECK(pow(2.0, INT_MIN) == 0.0);
+  CHECK(pow(1.0, INT_MIN) == 1.0);
+  CHECK(pow(-1.0, INT_MIN) == 1.0);
+  CHECK(pow(-1.0, INT_MAX) == -1.0);
+  CHECK(pow(0.5, INT_MIN) == std::numeric_limits<double>::infinity());
+  CHECK(pow(interval<double>(2, 4), INT_MIN).lower() == 0.0);
   CHECK(mid(2.5) == 2.5);
   CHECK(rad(2.5) == 0.0);
   CHECK(width(2.5f) == 0.0f);

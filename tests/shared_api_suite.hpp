@@ -35,7 +35,6 @@ namespace {
 
 // ---- the number types under test ----
 
-
 /// How to make a number of type X from a box [lo, hi] (for dual, with the
 /// derivative seed k), and whether it carries a derivative.
 template <class X>
@@ -642,22 +641,28 @@ void suite_degenerate() {
 } // namespace
 
 /// Registers the suite's test cases for the types of one group.
-#define RANGECAST_SHARED_API_SUITE(group, types) \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): + - * / enclose", "[shared][arithmetic]", types) { \
-    suite_arithmetic<TestType>(); \
-  } \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): sqr and pow enclose", "[shared][powers]", types) { \
-    suite_powers<TestType>(); \
-  } \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): elementary functions enclose", "[shared][functions]", types) { \
-    suite_functions<TestType>(); \
-  } \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose along rays", "[shared][table1]", types) { \
-    suite_table1_rays<TestType>(); \
-  } \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose on boxes", "[shared][table1]", types) { \
-    suite_table1_boxes<TestType>(); \
-  } \
-  TEMPLATE_LIST_TEST_CASE("shared API (" group "): degenerate operands never give NaN", "[shared][degenerate]", types) { \
-    suite_degenerate<TestType>(); \
+#define RANGECAST_SHARED_API_SUITE(group, types)                                                   \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): + - * / enclose", "[shared][arithmetic]",       \
+                          types) {                                                                 \
+    suite_arithmetic<TestType>();                                                                  \
+  }                                                                                                \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): sqr and pow enclose", "[shared][powers]",       \
+                          types) {                                                                 \
+    suite_powers<TestType>();                                                                      \
+  }                                                                                                \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): elementary functions enclose",                  \
+                          "[shared][functions]", types) {                                          \
+    suite_functions<TestType>();                                                                   \
+  }                                                                                                \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose along rays",           \
+                          "[shared][table1]", types) {                                             \
+    suite_table1_rays<TestType>();                                                                 \
+  }                                                                                                \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): Table 1 surfaces enclose on boxes",             \
+                          "[shared][table1]", types) {                                             \
+    suite_table1_boxes<TestType>();                                                                \
+  }                                                                                                \
+  TEMPLATE_LIST_TEST_CASE("shared API (" group "): degenerate operands never give NaN",            \
+                          "[shared][degenerate]", types) {                                         \
+    suite_degenerate<TestType>();                                                                  \
   }

@@ -236,6 +236,11 @@ first_root_result<double> cast_ray(const H& h, const glm::dvec3& origin, const g
   return first_root<X>(along_ray<H>{h, origin, dir}, t0, t1, options);
 }
 
+// The sentence a surface of the wrong shape is refused with.
+#define RANGECAST_SURFACE_SHAPE                                                                    \
+  "h must be callable as h(x, y, z) with three arguments, on the number type, double and "         \
+  "dual<double> alike (a generic lambda [](auto x, auto y, auto z) { ... })"
+
 namespace detail {
 
 inline void check(const render_options& o) {
@@ -337,16 +342,21 @@ inline void sum_up(frame& out, const std::vector<root_stats>& stats) {
 template <class X, class H>
 frame render(const H& h, const scene& s, const render_options& o = {}) {
   if constexpr (rounding_policy<X>) {
-    return with_arithmetic<X>(
-        o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
+    // One check for the three ray casters, so that a wrong h gives one error.
+    static_assert(implicit_surface<H, interval<double, X>>,
+                  "rangecast::render: " RANGECAST_SURFACE_SHAPE);
+    if constexpr (implicit_surface<H, interval<double, X>>)
+      return with_arithmetic<X>(
+          o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
+    else
+      return frame{};
   } else {
     static_assert(
         inclusion_number<X>,
         "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
         "or a rounding policy");
     static_assert(!inclusion_number<X> || implicit_surface<H, X>,
-                  "rangecast::render<X>: h must be callable as h(x, y, z) with three arguments, on "
-                  "X, double and dual<double> alike (a generic lambda [](auto x, auto y, auto z))");
+                  "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
     if constexpr (implicit_surface<H, X>) {
       detail::check(o);
       detail::check(s);
@@ -402,8 +412,16 @@ frame render(const H& h, const scene& s, const render_options& o = {}) {
 /// a bad size, tolerance or scene.
 template <class H>
 frame render(const H& h, const scene& s, const render_options& options = {}) {
-  if (options.rounding == rounding_mode::none) return render<rounding::none>(h, s, options);
-  return render<rounding::outward>(h, s, options);
+  static_assert(implicit_surface<H, interval<double>>,
+                "rangecast::render: " RANGECAST_SURFACE_SHAPE);
+  if constexpr (implicit_surface<H, interval<double>>) {
+    if (options.rounding == rounding_mode::none) return render<rounding::none>(h, s, options);
+    return render<rounding::outward>(h, s, options);
+  } else {
+    return frame{};
+  }
 }
 
 } // namespace rangecast
+
+#undef RANGECAST_SURFACE_SHAPE

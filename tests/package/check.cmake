@@ -5,7 +5,8 @@
 # 2. from that prefix and from BUILD_DIR's install, and through
 #    add_subdirectory, consumers build and run: one that uses only the number
 #    types on a machine without GLM, one that renders;
-# 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason.
+# 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason;
+# 4. a callable of the wrong shape is refused at the call, in one error.
 set(work ${BUILD_DIR}/package-check)
 file(REMOVE_RECURSE ${work})
 function(run)
@@ -61,3 +62,33 @@ foreach(flag -ffast-math -Ofast -ffinite-math-only -freciprocal-math -fno-signed
   endif()
 endforeach()
 message(STATUS "fast-math refused: ok")
+
+# 4. A callable of the wrong shape: one error, the library's sentence.
+file(WRITE ${work}/shape.cpp [=[
+#include <rangecast/raycast.hpp>
+int main() {
+  using namespace rangecast;
+  const auto two = [](auto x, auto y) { return x * y; };
+#if defined(FIRST_ROOT)
+  first_root(two, 0.0, 1.0);
+#elif defined(ALL_ROOTS)
+  all_roots<interval<>>(two, 0.0, 1.0);
+#elif defined(RENDER_X)
+  render<affine<double, 1>>(two, scene{});
+#elif defined(RENDER_ROUNDING)
+  render<rounding::outward>(two, scene{});
+#else
+  render(two, scene{});
+#endif
+}
+]=])
+foreach(call FIRST_ROOT ALL_ROOTS RENDER_X RENDER_ROUNDING RENDER)
+  execute_process(COMMAND ${CXX} -std=c++20 -D${call} -I${SOURCE_DIR}/include -fsyntax-only
+    ${work}/shape.cpp RESULT_VARIABLE rc ERROR_VARIABLE err)
+  string(REGEX MATCHALL "error:" errors "${err}")
+  list(LENGTH errors count)
+  if(rc EQUAL 0 OR NOT count EQUAL 1 OR NOT err MATCHES "static assertion failed: rangecast::")
+    message(FATAL_ERROR "${call} with a two-argument callable: expected one error from rangecast, got ${count}:\n${err}")
+  endif()
+endforeach()
+message(STATUS "callables of the wrong shape refused in one error: ok")
