@@ -1008,7 +1008,7 @@ struct surface_report {
   std::string name, title;
   render_totals totals; ///< the AA pure render
   window win;
-  std::uint32_t cost_scale = 1;
+  double cost_scale = 1;
   double ia_mean = 0, aa_mean = 0; ///< evaluations per pixel in the zoomed view
   std::size_t reference = 0;       ///< pixels with a verified hit of ours
   std::array<baseline_counts, baseline_methods.size()> baselines;
@@ -1024,7 +1024,7 @@ render_options options(int size, unsigned threads) {
 
 double mean_cost(const frame& f) {
   double total = 0;
-  for (const std::uint32_t c : f.cost)
+  for (const float c : f.cost)
     total += c;
   return total / double(f.cost.size());
 }

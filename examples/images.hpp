@@ -75,12 +75,12 @@ inline oiio::ImageBuf color_image(const frame& f, bool linear) {
 
 /// Inclusion evaluations per pixel on a log scale from 0 to most (higher
 /// costs saturate), through the inferno map: one scale for several frames.
-inline oiio::ImageBuf cost_image(const frame& f, std::uint32_t most) {
-  most = std::max<std::uint32_t>(1, most);
+inline oiio::ImageBuf cost_image(const frame& f, double most) {
+  most = std::max(1.0, most);
   oiio::ImageBuf gray(oiio::ImageSpec(f.width, f.height, 1, oiio::TypeDesc::FLOAT));
   std::vector<float> v(f.cost.size());
   for (std::size_t k = 0; k < v.size(); ++k)
-    v[k] = float(std::min(1.0, std::log1p(double(f.cost[k])) / std::log1p(double(most))));
+    v[k] = float(std::min(1.0, std::log1p(double(f.cost[k])) / std::log1p(most)));
   gray.set_pixels(gray.roi(), oiio::TypeDesc::FLOAT, v.data());
   return oiio::ImageBufAlgo::color_map(gray, 0, "inferno");
 }

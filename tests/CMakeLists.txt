@@ -21,6 +21,7 @@ set(rangecast_test_files
   shared_api_affine_test     12
   shared_api_affine_wide_test 14
   shared_api_dual_test       12
+  shared_api_reduced_test    12
   roots_first_test           1
   roots_edge_test            1
   roots_domain_test          1

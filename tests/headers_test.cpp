@@ -39,6 +39,11 @@ TEST_CASE("the concepts accept what the library runs on and refuse the rest", "[
   STATIC_REQUIRE_FALSE(interval_number<affine<double>>);
   STATIC_REQUIRE(affine_number<affine<double, 1>>);
   STATIC_REQUIRE_FALSE(affine_number<interval<double>>);
+  STATIC_REQUIRE_FALSE(affine_number<reduced_affine<double>>);
+  STATIC_REQUIRE(reduced_affine_number<reduced_affine<double, 3>>);
+  STATIC_REQUIRE(affine_form<reduced_affine<double>>);
+  STATIC_REQUIRE(affine_form<affine<double, 4>>);
+  STATIC_REQUIRE_FALSE(affine_form<interval<double>>);
   STATIC_REQUIRE(inclusion_number<interval<double>>);
   STATIC_REQUIRE(inclusion_number<affine<double, 16, rounding::none>>);
   STATIC_REQUIRE_FALSE(inclusion_number<dual<interval<double>>>);
@@ -73,10 +78,10 @@ TEST_CASE("with_arithmetic turns the run-time choice into the type it names", "[
     using X = typename decltype(number)::type;
     if constexpr (interval_number<X>)
       return 0;
-    else if constexpr (X::capacity == 1)
+    else if constexpr (reduced_affine_number<X>)
       return 1;
     else
-      return 16;
+      return int(X::capacity);
   };
   CHECK(with_arithmetic<rounding::outward>(arithmetic::ia, name) == 0);
   CHECK(with_arithmetic<rounding::outward>(arithmetic::raa, name) == 1);

@@ -32,14 +32,14 @@ struct config {
   bool narrowing;
 };
 
-std::string name_of(const config& c) {
+inline std::string name_of(const config& c) {
   std::string s = to_string(c.arith);
   if (c.arith == arithmetic::aa && !c.narrowing) s += "'";
   return s + " " + to_string(c.method);
 }
 
 /// Every arithmetic (AA with and without narrowing) times every method.
-std::vector<config> all_configs() {
+inline std::vector<config> all_configs() {
   std::vector<config> out;
   const config arithmetics[] = {{arithmetic::ia, root_method::pure, true},
                                 {arithmetic::aa, root_method::pure, true},
@@ -52,7 +52,7 @@ std::vector<config> all_configs() {
   return out;
 }
 
-render_options options_for(const config& c, int size, unsigned threads = 2) {
+inline render_options options_for(const config& c, int size, unsigned threads = 2) {
   render_options o;
   o.width = o.height = size;
   o.arith = c.arith;
@@ -62,16 +62,16 @@ render_options options_for(const config& c, int size, unsigned threads = 2) {
   return o;
 }
 
-bool is_hit(const frame& f, std::size_t k) { return f.status[k] != pixel_status::miss; }
+inline bool is_hit(const frame& f, std::size_t k) { return f.status[k] != pixel_status::miss; }
 
-bool is_finite(const glm::vec3& c) {
+inline bool is_finite(const glm::vec3& c) {
   return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
 }
 
 /// What every frame must satisfy: sizes, finite colours in [0, 1], depth
 /// +inf exactly on misses and inside the ray's domain on hits, the background
 /// on misses, totals that add up.
-void check_frame(const frame& f, const scene& s, const render_options& o) {
+inline void check_frame(const frame& f, const scene& s, const render_options& o) {
   const std::size_t n = std::size_t(o.width) * std::size_t(o.height);
   REQUIRE(f.width == o.width);
   REQUIRE(f.height == o.height);
@@ -83,7 +83,7 @@ void check_frame(const frame& f, const scene& s, const render_options& o) {
 
   std::size_t bad_color = 0, bad_depth = 0, bad_miss = 0, singular = 0, hits = 0;
   std::size_t status_counts[5] = {};
-  std::uint64_t cost = 0;
+  double cost = 0;
   const double slack = 1e-5 * s.bounds.diagonal();
   for (int j = 0; j < o.height; ++j) {
     for (int i = 0; i < o.width; ++i) {
@@ -128,7 +128,11 @@ void check_frame(const frame& f, const scene& s, const render_options& o) {
         t.pixels);
   for (int st = 0; st < 5; ++st)
     CHECK(t.status_counts[st] == status_counts[st]);
-  CHECK(cost == t.stats.inclusion_evaluations());
+  // Tile evaluations are shared out in fractions: their sum is the total up
+  // to float rounding.
+  CHECK(std::abs(cost - double(t.inclusion_evaluations())) <=
+        1e-5 * double(t.inclusion_evaluations()) + 1e-3);
+  if (!o.beams) CHECK(t.beam_evaluations == 0);
   CHECK(t.singular_normals == singular);
   CHECK(t.singular_normals <= t.hits);
   CHECK(t.seconds >= 0);
@@ -141,7 +145,7 @@ struct sphere_truth {
   double distance;
 };
 
-sphere_truth sphere_hit(const glm::dvec3& e, const glm::dvec3& d) {
+inline sphere_truth sphere_hit(const glm::dvec3& e, const glm::dvec3& d) {
   const double b = glm::dot(e, d), c = glm::dot(e, e) - 1;
   const double disc = b * b - c;
   sphere_truth out{std::nullopt, std::sqrt(std::max(0.0, glm::dot(e, e) - b * b))};
@@ -154,7 +158,7 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-bool same_stats(const root_stats& a, const root_stats& b) {
+inline bool same_stats(const root_stats& a, const root_stats& b) {
   return a.f_evaluations == b.f_evaluations && a.g_evaluations == b.g_evaluations &&
          a.point_evaluations == b.point_evaluations && a.subdivisions == b.subdivisions &&
          a.max_depth == b.max_depth;

@@ -42,7 +42,7 @@ TEMPLATE_LIST_TEST_CASE("overflow on part of the domain never discards the root"
       check_root<X>(r.root, 2.0, tol);
       // AA's e^t - e^t is 0, so narrowing lands on a piece that ends on the
       // root, and f = 0 exactly at an end is no sign change.
-      const bool on_end = affine_number<X> && o.narrowing && o.method == root_method::pure;
+      const bool on_end = affine_form<X> && o.narrowing && o.method == root_method::pure;
       CHECK(str(r.root->status) == (on_end ? "tolerance" : "verified"));
       const auto all = all_roots<X>(nan_part, 0, 1000, o);
       REQUIRE(!all.roots.empty());
@@ -148,7 +148,7 @@ TEMPLATE_LIST_TEST_CASE("where f has no value its sign is unknown, not positive"
   for (const root_options& o : configurations<X>(tolerance_for<X>)) {
     INFO(describe<X>(o));
     const auto r = first_root<X>(f, 0, 3, o);
-    if (affine_number<X> && o.narrowing) {
+    if (affine_form<X> && o.narrowing) {
       CHECK(!r.root); // AA's t - t is 0, and the parallelogram proves it
     } else {
       REQUIRE(r.root);

@@ -101,7 +101,7 @@ TEMPLATE_LIST_TEST_CASE("a near miss is never a verified root", "[roots][near-mi
       for (const root_options& o : configurations<X>(1e-4, verify)) {
         INFO(describe<X>(o));
         const auto r = first_root<X>(near_miss_f, 0, T(0.99999), o);
-        const bool unexcluded = affine_number<X> && !verify && o.method == root_method::pure;
+        const bool unexcluded = affine_form<X> && !verify && o.method == root_method::pure;
         REQUIRE(r.root.has_value() == unexcluded);
         if (r.root) CHECK(str(r.root->status) == "tolerance");
       }

@@ -60,7 +60,7 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
         }
         CHECK(s.max_depth <= s.subdivisions + 1);
         if (s.subdivisions > 0) CHECK(s.max_depth >= 2);
-        if (!affine_number<X>) // halving only: one level per halving
+        if (!affine_form<X>) // halving only: one level per halving
           CHECK(double(s.max_depth) <= std::ceil(std::log2(9 / tol)) + 1);
         if (o.method == root_method::pure) {
           if (!verify) {
@@ -124,10 +124,10 @@ struct paper_bisection {
   bool all;
   std::size_t evaluations = 0, subdivisions = 0;
   std::vector<T> roots;
-  noise_symbol symbol = noise_symbol::fresh();
+  decltype(detail::input_symbol<X>(0)) symbol = detail::input_symbol<X>(0);
 
   X variable(T a, T b) const {
-    if constexpr (affine_number<X>) {
+    if constexpr (affine_form<X>) {
       const interval<T> t(a, b);
       return X(mid(t), a == b ? T(0) : rad(t), symbol);
     } else {
@@ -162,7 +162,7 @@ TEMPLATE_LIST_TEST_CASE("pure without verification counts what the paper's algor
   const auto check = [&](auto f, T a, T b) {
     for (const bool all : {false, true}) {
       INFO((all ? "all roots" : "first root") << " on [" << a << ", " << b << "]");
-      paper_bisection<X, decltype(f)> paper{f, T(tol), all, 0, 0, {}, noise_symbol::fresh()};
+      paper_bisection<X, decltype(f)> paper{f, T(tol), all, 0, 0, {}};
       paper.run(a, b);
       if (all) {
         const auto r = all_roots<X>(f, a, b, o);

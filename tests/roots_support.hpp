@@ -46,13 +46,13 @@ using scalar_t = typename scalar_of<V>::type;
 // ---- the number types and the configurations they run in ----
 
 using double_types =
-    std::tuple<interval<double>, interval<double, rounding::none>, affine<double, 1>,
+    std::tuple<interval<double>, interval<double, rounding::none>, reduced_affine<double>,
                affine<double, 16>, affine<double, 16, rounding::none>>;
 using all_types =
-    std::tuple<interval<double>, interval<double, rounding::none>, affine<double, 1>,
+    std::tuple<interval<double>, interval<double, rounding::none>, reduced_affine<double>,
                affine<double, 16>, affine<double, 16, rounding::none>, interval<float>>;
 using affine_types =
-    std::tuple<affine<double, 1>, affine<double, 16>, affine<double, 16, rounding::none>>;
+    std::tuple<reduced_affine<double>, affine<double, 16>, affine<double, 16, rounding::none>>;
 
 constexpr std::array<root_method, 4> methods = {root_method::pure, root_method::hybrid_bisection,
                                                 root_method::hybrid_brent,
@@ -68,7 +68,7 @@ std::vector<root_options> configurations(double tolerance, bool verify = true) {
   std::vector<root_options> out;
   for (const root_method m : methods)
     for (const bool narrowing : {true, false}) {
-      if (!affine_number<X> && !narrowing) continue;
+      if (!affine_form<X> && !narrowing) continue;
       root_options o;
       o.tolerance = tolerance;
       o.method = m;
@@ -82,7 +82,7 @@ std::vector<root_options> configurations(double tolerance, bool verify = true) {
 template <class X>
 std::string describe(const root_options& o) {
   std::string s = to_string(o.method);
-  s += affine_number<X> ? (o.narrowing ? " AA" : " AA'") : " IA";
+  s += affine_form<X> ? (o.narrowing ? " AA" : " AA'") : " IA";
   s += " tolerance " + std::to_string(o.tolerance);
   if (!o.verify) s += " no-verify";
   return s;

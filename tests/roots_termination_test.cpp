@@ -46,7 +46,7 @@ TEMPLATE_LIST_TEST_CASE("tolerance 0 splits to floating-point resolution and end
       CHECK(str(r.root->status) == "resolution");
       CHECK(r.root->enclosure.lower() == 0);
       CHECK(r.root->enclosure.upper() <= std::numeric_limits<T>::min());
-      if (o.method == root_method::pure && !(affine_number<X> && o.narrowing))
+      if (o.method == root_method::pure && !(affine_form<X> && o.narrowing))
         CHECK(r.stats.max_depth > 64);
     }
   }

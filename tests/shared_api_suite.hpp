@@ -13,6 +13,7 @@
 #include <rangecast/affine.hpp>
 #include <rangecast/dual.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/reduced_affine.hpp>
 
 #include "test_support.hpp"
 
@@ -44,7 +45,7 @@ template <class T, class R>
 struct number<rc::interval<T, R>> {
   using scalar = T;
   static constexpr bool is_dual = false;
-  static rc::interval<T, R> make(T lo, T hi, T) { return {lo, hi}; }
+  static rc::interval<T, R> make(T lo, T hi, T, int = 0) { return {lo, hi}; }
 };
 
 template <class T, std::size_t N, class R, class A>
@@ -52,15 +53,30 @@ struct number<rc::affine<T, N, R, A>> {
   using X = rc::affine<T, N, R, A>;
   using scalar = T;
   static constexpr bool is_dual = false;
-  static X make(T lo, T hi, T) { return X(typename X::interval_type(lo, hi)); }
+  static X make(T lo, T hi, T, int = 0) { return X(typename X::interval_type(lo, hi)); }
+};
+
+/// Reduced forms put independent operand `which` on symbol `which` (its
+/// symbols are positions), or on the condensed term once they run out.
+template <class T, std::size_t K, class R, class A>
+struct number<rc::reduced_affine<T, K, R, A>> {
+  using X = rc::reduced_affine<T, K, R, A>;
+  using scalar = T;
+  static constexpr bool is_dual = false;
+  static X make(T lo, T hi, T, int which = 0) {
+    const rc::interval<T> box(lo, hi);
+    if (std::size_t(which) >= K || !box.is_bounded() || lo == hi)
+      return X(typename X::interval_type(lo, hi));
+    return X(mid(box), rad(box), std::size_t(which));
+  }
 };
 
 template <class Y>
 struct number<rc::dual<Y>> {
   using scalar = typename number<Y>::scalar;
   static constexpr bool is_dual = true;
-  static rc::dual<Y> make(scalar lo, scalar hi, scalar k) {
-    return {number<Y>::make(lo, hi, 0), Y(k)};
+  static rc::dual<Y> make(scalar lo, scalar hi, scalar k, int which = 0) {
+    return {number<Y>::make(lo, hi, 0, which), Y(k)};
   }
 };
 
@@ -296,7 +312,7 @@ void run_op(const std::string& name, std::uint64_t seed, operands use, domain do
     const T c = use == operands::x_c ? random_constant<T>(g) : T(0);
     const T kx = random_slope<T>(g), ky = random_slope<T>(g);
     const X x = N::make(bx.lo, bx.hi, kx);
-    const X y = use == operands::x_y ? N::make(by.lo, by.hi, ky) : X();
+    const X y = use == operands::x_y ? N::make(by.lo, by.hi, ky, 1) : X();
     const X r = f(x, y, c);
     ++t.cases;
     const auto where = [&] {
@@ -437,8 +453,8 @@ void run_surface_on_boxes(const S& s, std::uint64_t seed) {
     T k[3];
     for (int j = 0; j < 3; ++j)
       b[j] = surface_box<T>(g), k[j] = random_slope<T>(g);
-    const X r = s.h(N::make(b[0].lo, b[0].hi, k[0]), N::make(b[1].lo, b[1].hi, k[1]),
-                    N::make(b[2].lo, b[2].hi, k[2]));
+    const X r = s.h(N::make(b[0].lo, b[0].hi, k[0], 0), N::make(b[1].lo, b[1].hi, k[1], 1),
+                    N::make(b[2].lo, b[2].hi, k[2], 2));
     ++t.cases;
     const auto where = [&] {
       return std::string(s.name) + " on " + show_box(b[0]) + " x " + show_box(b[1]) + " x " +

@@ -42,7 +42,7 @@ void for_each_search(double tolerance, Run&& run,
     using X = typename decltype(tag)::type;
     for (const root_method m : methods)
       for (const bool narrowing : {true, false}) {
-        if (!affine_number<X> && !narrowing) continue;
+        if (!affine_form<X> && !narrowing) continue;
         root_options o;
         o.tolerance = tolerance;
         o.method = m;
@@ -54,7 +54,7 @@ void for_each_search(double tolerance, Run&& run,
   };
   with(type_tag<interval<double>>{}, "ia");
   with(type_tag<affine<double, 16>>{}, "aa");
-  with(type_tag<affine<double, 1>>{}, "raa");
+  with(type_tag<reduced_affine<double>>{}, "raa");
 }
 
 /// The same for render(): every arithmetic, method and narrowing on top of base.
@@ -201,7 +201,7 @@ TEST_CASE("near-miss: rays closer than the tolerance that miss are never verifie
     for_each_search(tolerance, [&](auto tag, const root_options& o) {
       using X = typename decltype(tag)::type;
       const auto r = cast_ray<X>(surfaces::sphere{}, eye, tilted, 0.0, 6.0, o);
-      if constexpr (affine_number<X>) {
+      if constexpr (affine_form<X>) {
         CHECK_FALSE(r.root);
       } else {
         REQUIRE(r.root);

@@ -35,24 +35,10 @@
 #include <limits>
 #include <utility>
 
+#include "detail/linearize.hpp"
 #include "interval.hpp"
 
 namespace rangecast {
-
-/// How a non-affine function f is replaced by alpha*x + zeta +- delta on the
-/// operand's range [a, b] (Stolfi and de Figueiredo 1997):
-namespace approx {
-/// alpha = the secant slope: the smallest delta, the tightest result on
-/// average, but the range may exceed IA's (and go negative for sqr).
-struct chebyshev {};
-/// alpha = the end slope of smaller magnitude: the range never exceeds IA's
-/// (up to rounding), keeping what correlation that slope carries.
-struct min_range {};
-} // namespace approx
-
-template <class A>
-concept approximation_policy =
-    std::same_as<A, approx::chebyshev> || std::same_as<A, approx::min_range>;
 
 template <std::floating_point T, std::size_t N, rounding_policy R, approximation_policy A>
 class affine;
@@ -113,6 +99,7 @@ public:
   using rounding_type = Rounding;
   using approximation = Approx;
   using interval_type = interval<T, Rounding>;
+  using symbol_type = noise_symbol;
   static constexpr std::size_t capacity = N;
 
   /// The constant 0.
@@ -287,16 +274,7 @@ public:
     if constexpr (std::same_as<Approx, approx::min_range>) {
       return unary(
           x, [](const interval_type& iv) { return sqr(iv); },
-          [](T a, T b) -> linearization {
-            // Slope at the end nearest zero: 2a (or 2b), 0 across zero.
-            const T alpha = a >= 0 ? 2 * a : (b <= 0 ? 2 * b : T(0));
-            const auto r = [alpha](T v) {
-              return sqr(interval_type(v)) - alpha * interval_type(v);
-            };
-            // Across zero (alpha = 0) the residual x^2 is least at 0, not at an end.
-            const interval_type ends = hull(r(a), r(b));
-            return {alpha, a < 0 && b > 0 ? hull(ends, interval_type(T(0))) : ends};
-          });
+          [](T a, T b) { return detail::sqr_line<interval_type>(a, b); });
     } else {
       const T two_x0 = 2 * x.x0_;
       affine z = x.with_terms([two_x0](T c) { return two_x0 * c; });
@@ -326,45 +304,14 @@ public:
   friend affine sqrt(const affine& x) noexcept {
     return unary(
         x, [](const interval_type& iv) { return sqrt(iv); },
-        [](T a, T b) -> linearization {
-          a = std::max(a, T(0));
-          const auto r = [](T alpha, T v) {
-            return sqrt(interval_type(v)) - alpha * interval_type(v);
-          };
-          const T sa = std::sqrt(a), sb = std::sqrt(b);
-          if constexpr (std::same_as<Approx, approx::min_range>) {
-            // Slope at b, rounded down: sqrt(x) - alpha x then rises on [a, b].
-            const T alpha = Rounding::down(T(1) / Rounding::up(2 * sb));
-            return {alpha, hull(r(alpha, a), r(alpha, b))};
-          } else {
-            // Concave residual: least at an end, greatest 1/(4 alpha) at x = 1/(4 alpha^2).
-            const T alpha = T(1) / (sa + sb);
-            const interval_type top = T(1) / (T(4) * interval_type(alpha));
-            return {alpha, hull(hull(r(alpha, a), r(alpha, b)), interval_type(top.upper()))};
-          }
-        },
+        [](T a, T b) { return detail::sqrt_line<interval_type, Approx>(std::max(a, T(0)), b); },
         T(0));
   }
 
   friend affine exp(const affine& x) noexcept {
     return unary(
         x, [](const interval_type& iv) { return exp(iv); },
-        [](T a, T b) -> linearization {
-          const auto r = [](T alpha, T v) {
-            return exp(interval_type(v)) - alpha * interval_type(v);
-          };
-          if constexpr (std::same_as<Approx, approx::min_range>) {
-            const T alpha = Rounding::down(std::exp(a)) * (1 - 4 * eps); // below e^a
-            return {alpha, hull(r(alpha, a), r(alpha, b))};
-          } else {
-            // Convex residual: greatest at an end, least alpha(1 - log alpha) at x = log alpha.
-            const T alpha = (std::exp(b) - std::exp(a)) / (b - a);
-            if (!(alpha > 0)) return {T(0), exp(interval_type(a, b))};
-            const interval_type ia(alpha);
-            const interval_type bottom = ia * (T(1) - log(ia));
-            return {alpha, hull(hull(r(alpha, a), r(alpha, b)), interval_type(bottom.lower()))};
-          }
-        });
+        [](T a, T b) { return detail::exp_line<interval_type, Approx>(a, b); });
   }
 
   /// log on the part of the range where it is real; empty() if none is, and
@@ -375,21 +322,7 @@ public:
     if (!(iv.lower() > 0)) return entire();
     return unary(
         x, [](const interval_type& v) { return log(v); },
-        [](T a, T b) -> linearization {
-          const auto r = [](T alpha, T v) {
-            return log(interval_type(v)) - alpha * interval_type(v);
-          };
-          if constexpr (std::same_as<Approx, approx::min_range>) {
-            const T alpha = Rounding::down(T(1) / Rounding::up(b));
-            return {alpha, hull(r(alpha, a), r(alpha, b))};
-          } else {
-            // Concave residual: least at an end, greatest -log(alpha) - 1 at x = 1/alpha.
-            const T alpha = (std::log(b) - std::log(a)) / (b - a);
-            if (!(alpha > 0)) return {T(0), log(interval_type(a, b))};
-            const interval_type top = -log(interval_type(alpha)) - T(1);
-            return {alpha, hull(hull(r(alpha, a), r(alpha, b)), interval_type(top.upper()))};
-          }
-        });
+        [](T a, T b) { return detail::log_line<interval_type, Approx>(a, b); });
   }
 
   friend affine sin(const affine& x) noexcept {
@@ -407,17 +340,7 @@ public:
     if (iv.upper() <= 0) return -x;
     return unary(
         x, [](const interval_type& v) { return abs(v); },
-        [](T a, T b) -> linearization {
-          if constexpr (std::same_as<Approx, approx::min_range>) {
-            return {T(0), interval_type(T(0), std::max(-a, b))};
-          } else {
-            const T alpha = (a + b) / (b - a); // |alpha| <= 1, so the residual is >= 0
-            const auto r = [alpha](T v) {
-              return abs(interval_type(v)) - alpha * interval_type(v);
-            };
-            return {alpha, hull(interval_type(T(0)), hull(r(a), r(b)))};
-          }
-        });
+        [](T a, T b) { return detail::abs_line<interval_type, Approx>(a, b); });
   }
 
   /// min and max keep correlation: min(x, y) = (x + y - |x - y|) / 2.
@@ -655,12 +578,6 @@ private:
     return z;
   }
 
-  /// The slope and the residual range of f(x) - alpha x on [a, b].
-  struct linearization {
-    T alpha;
-    interval_type residual;
-  };
-
   /// f(x) ~ alpha x + residual on the operand's range; falls back to IA's
   /// range on one fresh symbol when the range is unbounded or the
   /// linearization is not finite. `domain_floor` clips the range from below
@@ -673,7 +590,7 @@ private:
     if (!iv.is_bounded()) return from_range(interval_f(iv));
     const T a = std::max(iv.lower(), domain_floor), b = iv.upper();
     if (a == b) return from_range(interval_f(interval_type(a)));
-    const linearization lin = linearize(a, b);
+    const detail::linearization<interval_type> lin = linearize(a, b);
     if (!(std::abs(lin.alpha) < inf) || !lin.residual.is_bounded())
       return from_range(interval_f(iv));
     return linear_plus(x, lin.alpha, lin.residual);
@@ -711,47 +628,17 @@ private:
     if (iv.upper() < 0) return -inverse(-x);
     return unary(
         x, [](const interval_type& v) { return T(1) / v; },
-        [](T a, T b) -> linearization {
-          const auto r = [](T alpha, T v) {
-            return T(1) / interval_type(v) - alpha * interval_type(v);
-          };
-          if constexpr (std::same_as<Approx, approx::min_range>) {
-            // Slope at b, rounded toward zero: 1/x - alpha x then falls on [a, b].
-            const T alpha = -Rounding::down(Rounding::down(T(1) / b) / b);
-            return {alpha, hull(r(alpha, a), r(alpha, b))};
-          } else {
-            // Convex residual: greatest at an end, least 2 sqrt(-alpha) at x = 1/sqrt(-alpha).
-            const T alpha = -(T(1) / a) / b;
-            const interval_type bottom = T(2) * sqrt(interval_type(-alpha));
-            return {alpha, hull(hull(r(alpha, a), r(alpha, b)), interval_type(bottom.lower()))};
-          }
-        });
+        [](T a, T b) { return detail::inverse_line<interval_type, Approx>(a, b); });
   }
 
-  /// sin and cos: |f''| <= 1, so the secant line errs by at most w^2/8.
-  /// Chebyshev takes that line when its range is no wider than IA's, else
-  /// (and always for min_range) IA's range on a fresh symbol.
+  /// sin and cos: the Chebyshev secant where it beats IA's range, else that range.
   template <class IntervalF>
   static affine trig(const affine& x, IntervalF interval_f) noexcept {
     const interval_type iv = to_interval(x);
     if (iv.is_empty()) return empty();
     const interval_type ia = interval_f(iv);
-    if constexpr (std::same_as<Approx, approx::chebyshev>) {
-      if (iv.is_bounded() && iv.lower() < iv.upper()) {
-        const T a = iv.lower(), b = iv.upper();
-        const interval_type fa = interval_f(interval_type(a)), fb = interval_f(interval_type(b));
-        const interval_type slope = (fb - fa) / (interval_type(b) - interval_type(a));
-        const T alpha = mid(slope);
-        const auto r = [&](T v, const interval_type& fv) { return fv - alpha * interval_type(v); };
-        const interval_type w = interval_type(b) - interval_type(a);
-        const interval_type bend = sqr(w) / T(8);
-        const interval_type residual =
-            hull(r(a, fa), r(b, fb)) + interval_type(-bend.upper(), bend.upper());
-        const interval_type range = alpha * iv + residual;
-        if (std::abs(alpha) < inf && width(range) <= width(ia))
-          return linear_plus(x, alpha, residual);
-      }
-    }
+    if (const auto lin = detail::trig_line<interval_type, Approx>(iv, ia, interval_f))
+      return linear_plus(x, lin->alpha, lin->residual);
     return from_range(ia);
   }
 
@@ -765,10 +652,6 @@ private:
   };
   std::array<stored_term, N> t_; // sorted by id; only the first n_ are set
 };
-
-/// Reduced AA (AF1/RAA): one tracked symbol, the ray parameter's.
-template <std::floating_point T = double>
-using reduced_affine = affine<T, 1>;
 
 /// Satisfied by every affine<T, N, R, A>.
 template <class X>

@@ -91,16 +91,40 @@ public:
     return checked(Rounding::down(c - x.hi_), Rounding::up(c - x.lo_));
   }
 
-  /// [a,b]*[c,d] = [min, max] of the four end products. An infinite bound
-  /// stands for a huge finite real, so 0 * inf counts as 0 there; but entire
-  /// times anything, zero included, stays entire.
+  /// [a,b]*[c,d]: by the signs of the factors, the two end products that
+  /// bound it (the classic nine cases; four products only when both
+  /// straddle 0). An infinite bound stands for a huge finite real, so
+  /// 0 * inf counts as 0 there; but entire times anything, zero included,
+  /// stays entire. A NaN product (0 * inf) or an empty factor, both shown
+  /// by bounds out of order, takes the careful path.
   friend constexpr interval operator*(const interval& x, const interval& y) noexcept {
-    const T p1 = x.lo_ * y.lo_, p2 = x.lo_ * y.hi_, p3 = x.hi_ * y.lo_, p4 = x.hi_ * y.hi_;
-    // One sum detects every NaN product (0 * inf) and mixed infinities.
-    if (std::isnan(p1 + p2 + p3 + p4)) [[unlikely]]
+    const T a = x.lo_, b = x.hi_, c = y.lo_, d = y.hi_;
+    T lo, hi;
+    if (a >= 0) {
+      if (c >= 0)
+        lo = a * c, hi = b * d;
+      else if (d <= 0)
+        lo = b * c, hi = a * d;
+      else
+        lo = b * c, hi = b * d;
+    } else if (b <= 0) {
+      if (c >= 0)
+        lo = a * d, hi = b * c;
+      else if (d <= 0)
+        lo = b * d, hi = a * c;
+      else
+        lo = a * d, hi = a * c;
+    } else {
+      if (c >= 0)
+        lo = a * d, hi = b * d;
+      else if (d <= 0)
+        lo = b * c, hi = a * c;
+      else
+        lo = std::min(a * d, b * c), hi = std::max(a * c, b * d);
+    }
+    if (!(lo <= hi)) [[unlikely]]
       return multiply_with_infinities(x, y);
-    return {Rounding::down(std::min(std::min(p1, p2), std::min(p3, p4))),
-            Rounding::up(std::max(std::max(p1, p2), std::max(p3, p4))), raw};
+    return {Rounding::down(lo), Rounding::up(hi), raw};
   }
   friend constexpr interval operator*(const interval& x, T c) noexcept {
     // A constant's sign is known at compile time: one product per bound.
@@ -153,6 +177,7 @@ public:
     if (n == 0) return interval(T(1));
     if (n == 1) return x;
     if (n == 2) return sqr(x);
+    if (n == 4) return sqr(sqr(x)); // as tight: the square of a non-negative interval
     const unsigned m = n > 0 ? unsigned(n) : 0u - unsigned(n);
     const bool even = (m % 2) == 0;
     const T a = x.lo_, b = x.hi_;

@@ -33,9 +33,11 @@
 #include <glm/glm.hpp>
 
 #include "affine.hpp"
+#include "detail/beam.hpp"
 #include "detail/parallel.hpp"
 #include "dual.hpp"
 #include "interval.hpp"
+#include "reduced_affine.hpp"
 #include "roots.hpp"
 #include "scene.hpp"
 
@@ -45,7 +47,7 @@ namespace rangecast {
 enum class arithmetic {
   ia,  ///< interval<double>
   aa,  ///< affine<double, 16>: full AA for every Table 1 surface's symbol count or near it
-  raa, ///< affine<double, 1>: reduced AA, the ray parameter's symbol only
+  raa, ///< reduced_affine<double>: reduced AA, the ray parameter's symbol only
 };
 
 enum class rounding_mode { outward, none };
@@ -72,7 +74,7 @@ inline const char* to_string(arithmetic a) noexcept {
 template <arithmetic A, rounding_policy R = rounding::outward>
 using number_type_t = std::conditional_t<
     A == arithmetic::ia, interval<double, R>,
-    std::conditional_t<A == arithmetic::aa, affine<double, 16, R>, affine<double, 1, R>>>;
+    std::conditional_t<A == arithmetic::aa, affine<double, 16, R>, reduced_affine<double, 1, R>>>;
 
 /// Calls f(std::type_identity<X>{}) for the X that a names under rounding R
 /// and returns what f returns: the run-time choice made a compile-time type,
@@ -108,8 +110,12 @@ struct render_options {
   double tolerance = 1e-4; ///< root tolerance, relative to the box diagonal
   bool verify = true;      ///< prove hits where it is cheap (see root_options::verify)
   std::size_t max_evaluations = std::size_t(1) << 14; ///< per pixel
-  unsigned threads = 0;                               ///< 0: one per core
-  /// Called on the calling thread with (rows done, rows in all), now and then.
+  /// Beams: a tile pass clears empty space for whole tiles of rays before
+  /// each pixel's own search (same answers, far fewer evaluations); false
+  /// casts every ray from its box entry, as the paper does.
+  bool beams = true;
+  unsigned threads = 0; ///< 0: one per core
+  /// Called on the calling thread with (work done, work in all), now and then.
   std::function<void(int, int)> progress{};
 };
 
@@ -138,23 +144,34 @@ struct render_totals {
   std::size_t hits = 0;
   std::size_t status_counts[5] = {}; ///< by pixel_status
   std::size_t singular_normals = 0;  ///< hits where the gradient vanished
+  std::size_t beam_evaluations = 0;  ///< chunk inclusions of the tile pass (beams)
   double seconds = 0;                ///< wall time of the render
+  /// Every inclusion evaluated: the rays' (F and G) and the tiles'.
+  std::size_t inclusion_evaluations() const noexcept {
+    return stats.inclusion_evaluations() + beam_evaluations;
+  }
 };
 
 /// One rendered image and what it cost; row-major, top row first.
 struct frame {
   int width = 0, height = 0;
-  std::vector<glm::vec3> color;    ///< linear RGB in [0, 1]
-  std::vector<double> depth;       ///< t along the unit ray direction; +inf where missed
-  std::vector<std::uint32_t> cost; ///< inclusion evaluations (F and G) per pixel
+  std::vector<glm::vec3> color; ///< linear RGB in [0, 1]
+  std::vector<double> depth;    ///< t along the unit ray direction; +inf where missed
+  /// Inclusion evaluations per pixel: its ray's (F and G), plus with beams
+  /// an equal share of each tile inclusion among the tile's pixels that meet
+  /// the box, so that the cost sums to totals.inclusion_evaluations().
+  std::vector<float> cost;
   std::vector<pixel_status> status;
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
+  /// With beams: 1 + the level of the tile whose front the pixel's search
+  /// started from (1: the top tile, 2: a quarter of it, ...); 0 otherwise.
+  std::vector<std::uint8_t> beam_level;
   render_totals totals;
 
   /// The memory a frame takes per pixel, for estimates before a render.
   static constexpr std::size_t bytes_per_pixel = sizeof(glm::vec3) + sizeof(double) +
-                                                 sizeof(std::uint32_t) + sizeof(pixel_status) +
-                                                 sizeof(std::uint8_t);
+                                                 sizeof(float) + sizeof(pixel_status) +
+                                                 2 * sizeof(std::uint8_t);
 };
 
 /// A camera's image plane for a width x height image: the frame, set up once,
@@ -165,11 +182,15 @@ struct image_plane {
         up(glm::cross(right, forward)), half(std::tan(glm::radians(c.fov_degrees) / 2)),
         width(width), height(height) {}
 
+  /// Pixel column i's centre on the plane at unit distance along forward,
+  /// in units of right (non-decreasing in i, also in floating point).
+  double u(int i) const noexcept { return (2.0 * (i + 0.5) / width - 1.0) * half * width / height; }
+  /// Pixel row j's centre, in units of up (non-increasing in j).
+  double v(int j) const noexcept { return (1.0 - 2.0 * (j + 0.5) / height) * half; }
+
   /// The unit direction of the ray through the centre of pixel (i, j).
   glm::dvec3 direction(int i, int j) const noexcept {
-    const double u = (2.0 * (i + 0.5) / width - 1.0) * half * width / height;
-    const double v = (1.0 - 2.0 * (j + 0.5) / height) * half;
-    return glm::normalize(forward + u * right + v * up);
+    return glm::normalize(forward + u(i) * right + v(j) * up);
   }
 
   glm::dvec3 forward, right, up;
@@ -225,7 +246,11 @@ inline glm::dvec3 shade(const scene& s, glm::dvec3 normal, const glm::dvec3& dir
   const glm::dvec3 to_light = glm::normalize(s.sun.direction);
   const glm::dvec3 halfway = glm::normalize(to_light - dir);
   const double diffuse = std::max(0.0, glm::dot(normal, to_light));
-  const double specular = std::pow(std::max(0.0, glm::dot(normal, halfway)), 48.0);
+  // x^48 by five squarings of x^3: a libm pow would cost as much as a root search step.
+  const double c = std::max(0.0, glm::dot(normal, halfway));
+  double specular = c * c * c;
+  for (int k = 0; k < 4; ++k)
+    specular *= specular;
   return glm::clamp(s.color * (0.18 + 0.82 * diffuse) + glm::dvec3(0.35 * specular), 0.0, 1.0);
 }
 
@@ -285,6 +310,7 @@ inline frame blank_frame(const scene& s, int width, int height) {
     out.cost.assign(n, 0);
     out.status.assign(n, pixel_status::miss);
     out.singular.assign(n, 0);
+    out.beam_level.assign(n, 0);
   } catch (const std::bad_alloc&) {
     throw std::length_error("render: a " + std::to_string(width) + "x" + std::to_string(height) +
                             " frame needs " +
@@ -332,6 +358,155 @@ inline void sum_up(frame& out, const std::vector<root_stats>& stats) {
 
 } // namespace detail
 
+namespace detail {
+
+/// Both passes' last step for one pixel: its own search on [t0, t1], then
+/// depth, status, normal and colour. `shared` is what the tile pass spent on
+/// it (0 without beams).
+/// The search runs on [t0, t_mid] first, then on [t_mid, t1] if that held
+/// no root: the same first root, but a short first piece lets narrowing
+/// converge at once where the tile pass left the front near the surface.
+template <class X, class H>
+void cast_pixel(const H& h, const scene& s, const root_options& ro, frame& out, std::size_t k,
+                const glm::dvec3& dir, double t0, double t_mid, double t1, double shared,
+                root_stats& stats) {
+  if (!(t0 <= t1)) {
+    out.cost[k] = float(shared);
+    return;
+  }
+  auto result = cast_ray<X>(h, s.view.eye, dir, t0, t_mid, ro);
+  if (!result.root && t_mid < t1) {
+    const root_stats first = result.stats;
+    root_options rest = ro;
+    rest.max_evaluations -= std::min(rest.max_evaluations, first.inclusion_evaluations());
+    result = cast_ray<X>(h, s.view.eye, dir, t_mid, t1, rest);
+    result.stats += first;
+  }
+  stats += result.stats;
+  out.cost[k] = float(shared + double(result.stats.inclusion_evaluations()));
+  if (!result.root) return;
+  const double t = result.root->t;
+  out.status[k] = pixel_status(1 + int(result.root->status));
+  out.depth[k] = t;
+  const glm::dvec3 p = s.view.eye + t * dir;
+  const auto normal = surface_normal(h, p);
+  out.singular[k] = !normal;
+  out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
+}
+
+/// The ray's search domain: its overlap with the box, or the paper's [0, T].
+/// False, and t0 and t1 untouched, when there is none.
+inline bool ray_domain_of(const scene& s, const render_options& o, double far,
+                          const glm::dvec3& dir, double& t0, double& t1) {
+  if (o.domain == ray_domain::far_plane) {
+    t0 = 0;
+    t1 = far;
+    return true;
+  }
+  const auto span = clip(s.bounds, s.view.eye, dir);
+  if (!span) return false;
+  std::tie(t0, t1) = *span;
+  return true;
+}
+
+/// The box the tile pass cuts chunks to: the scene's, widened by far more
+/// than the rounding of the rays' box overlaps (whose ends may poke out of
+/// the box by a few ulps).
+inline box clip_box(const scene& s) {
+  const double margin =
+      1e-9 * (s.bounds.diagonal() + glm::length(glm::abs(s.bounds.lo) + glm::abs(s.bounds.hi)));
+  return {s.bounds.lo - margin, s.bounds.hi + margin};
+}
+
+template <class X, class H>
+frame render_frame(const H& h, const scene& s, const render_options& o) {
+  check(o);
+  check(s);
+  const auto start = std::chrono::steady_clock::now();
+  frame out = blank_frame(s, o.width, o.height);
+  const root_options ro = search_options(s, o);
+  const double far = far_plane(s);
+  const image_plane plane(s.view, o.width, o.height);
+  std::vector<root_stats> stats;
+
+  if (!o.beams) {
+    // Rows go to whichever thread is free; each worker keeps its own counts.
+    stats.resize(worker_count(o.height, o.threads));
+    parallel_for(
+        o.height, o.threads,
+        [&](int j, unsigned worker) {
+          for (int i = 0; i < o.width; ++i) {
+            const glm::dvec3 dir = plane.direction(i, j);
+            double t0, t1;
+            if (!ray_domain_of(s, o, far, dir, t0, t1)) continue;
+            cast_pixel<X>(h, s, ro, out, std::size_t(j) * std::size_t(o.width) + std::size_t(i),
+                          dir, t0, t1, t1, 0.0, stats[worker]);
+          }
+        },
+        o.progress);
+  } else {
+    // Tiles go to whichever thread is free: the tile pass, then each pixel's
+    // own search from its front. Tiles are fixed by the image size, so the
+    // frame is the same for any thread count.
+    const beam_settings settings;
+    const int tiles_x = (o.width + settings.top - 1) / settings.top,
+              tiles_y = (o.height + settings.top - 1) / settings.top;
+    std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
+    for (int i = 0; i < o.width; ++i)
+      us[std::size_t(i)] = plane.u(i);
+    for (int j = 0; j < o.height; ++j)
+      vs[std::size_t(j)] = plane.v(j);
+    const box cut = clip_box(s);
+    const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
+    stats.resize(workers);
+    std::vector<std::size_t> tile_evaluations(workers);
+    std::vector<std::vector<beam_ray>> buffers(workers);
+    using B = beam_number_t<X>;
+    parallel_for(
+        tiles_x * tiles_y, o.threads,
+        [&](int item, unsigned worker) {
+          const int i0 = (item % tiles_x) * settings.top, j0 = (item / tiles_x) * settings.top;
+          const pixel_tile t{i0, j0, std::min(i0 + settings.top, o.width),
+                             std::min(j0 + settings.top, o.height)};
+          auto& rays = buffers[worker];
+          rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+          for (int j = t.j0; j < t.j1; ++j)
+            for (int i = t.i0; i < t.i1; ++i) {
+              beam_ray& r =
+                  rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
+              r.dir = plane.direction(i, j);
+              if (!ray_domain_of(s, o, far, r.dir, r.t0, r.t1)) continue;
+              const interval<double> d[3] = {interval<double>(r.dir.x), interval<double>(r.dir.y),
+                                             interval<double>(r.dir.z)};
+              r.forward = d[0] * plane.forward.x + d[1] * plane.forward.y + d[2] * plane.forward.z;
+            }
+          beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
+                               vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,
+                               settings);
+          tile_evaluations[worker] += pass.run(t, rays);
+          for (int j = t.j0; j < t.j1; ++j)
+            for (int i = t.i0; i < t.i1; ++i) {
+              const beam_ray& r =
+                  rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
+              const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
+              out.beam_level[k] = r.level;
+              if (r.active())
+                cast_pixel<X>(h, s, ro, out, k, r.dir, r.start(), r.first_piece_end(), r.t1,
+                              r.shared, stats[worker]);
+            }
+        },
+        o.progress);
+    for (const std::size_t e : tile_evaluations)
+      out.totals.beam_evaluations += e;
+  }
+  sum_up(out, stats);
+  out.totals.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+} // namespace detail
+
 /// Renders h = 0 as seen in scene s with inclusions of type X: one ray
 /// caster compiled, for X alone; options.arith and options.rounding are not
 /// read (X says both). Or, with a rounding policy for X
@@ -358,48 +533,7 @@ frame render(const H& h, const scene& s, const render_options& o = {}) {
     static_assert(!inclusion_number<X> || implicit_surface<H, X>,
                   "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
     if constexpr (implicit_surface<H, X>) {
-      detail::check(o);
-      detail::check(s);
-      const auto start = std::chrono::steady_clock::now();
-      frame out = detail::blank_frame(s, o.width, o.height);
-      const root_options ro = detail::search_options(s, o);
-      const double far = detail::far_plane(s);
-      const image_plane plane(s.view, o.width, o.height);
-
-      const auto render_row = [&](int j, root_stats& stats) {
-        for (int i = 0; i < o.width; ++i) {
-          const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
-          const glm::dvec3 dir = plane.direction(i, j);
-          double t0 = 0, t1 = far;
-          if (o.domain == ray_domain::box) {
-            const auto span = clip(s.bounds, s.view.eye, dir);
-            if (!span) continue;
-            std::tie(t0, t1) = *span;
-          }
-          const auto result = cast_ray<X>(h, s.view.eye, dir, t0, t1, ro);
-          stats += result.stats;
-          out.cost[k] = std::uint32_t(
-              std::min<std::size_t>(result.stats.inclusion_evaluations(), UINT32_MAX));
-          if (!result.root) continue;
-          const double t = result.root->t;
-          out.status[k] = pixel_status(1 + int(result.root->status));
-          out.depth[k] = t;
-          const glm::dvec3 p = s.view.eye + t * dir;
-          const auto normal = surface_normal(h, p);
-          out.singular[k] = !normal;
-          out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
-        }
-      };
-
-      // Rows go to whichever thread is free; each worker keeps its own counts.
-      std::vector<root_stats> stats(detail::worker_count(o.height, o.threads));
-      detail::parallel_for(
-          o.height, o.threads, [&](int j, unsigned worker) { render_row(j, stats[worker]); },
-          o.progress);
-      detail::sum_up(out, stats);
-      out.totals.seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return out;
+      return detail::render_frame<X>(h, s, o);
     } else {
       return {};
     }

@@ -26,6 +26,7 @@
 #include "affine.hpp"
 #include "dual.hpp"
 #include "interval.hpp"
+#include "reduced_affine.hpp"
 
 namespace rangecast {
 
@@ -136,13 +137,19 @@ struct all_roots_result {
   root_stats stats;
 };
 
+/// An affine form of either kind: tracked symbols of any identity
+/// (affine), or at fixed positions (reduced_affine).
+template <class X>
+concept affine_form = affine_number<X> || reduced_affine_number<X>;
+
 /// A number type the root finders run on: an interval or an affine form.
 template <class X>
-concept inclusion_number = interval_number<X> || affine_number<X>;
+concept inclusion_number = interval_number<X> || affine_form<X>;
 
 /// The number type first_root and all_roots use when none is named:
 /// reduced affine arithmetic, which needs as few evaluations as full AA on
-/// every Table 1 surface at a fraction of the cost (bench/tables, Table 3).
+/// every Table 1 surface at a fraction of the cost (bench/tables, Table 3,
+/// and bench/arith).
 template <std::floating_point T = double>
 using default_number = reduced_affine<T>;
 

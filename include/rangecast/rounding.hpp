@@ -73,34 +73,36 @@ private:
   static constexpr T eps = std::numeric_limits<T>::epsilon();
   template <class T>
   static constexpr T phi = eps<T> / 2 * (1 + eps<T>);
+  /// Above this, phi |x| is a normal number (2^-968 for double).
   template <class T>
-  static constexpr T eta = std::numeric_limits<T>::denorm_min();
-  template <class T>
-  static constexpr T tiny = 4 / eps<T>* eta<T>;
+  static constexpr T tiny = std::numeric_limits<T>::min() / eps<T> * 4;
   template <class T>
   static constexpr T inf = std::numeric_limits<T>::infinity();
 
 public:
   /// A lower bound for an exactly rounded (<= 1/2 ulp) operation result.
   ///
-  /// Computed as x - (phi*|x| + eta), phi = u(1 + 2u), eta = the smallest
-  /// subnormal: in round-to-nearest that is exactly next_down(x) for every
-  /// |x| > 2u^-1 eta = 2^-1020 (Rump, Zimmermann, Boldo, Melquiond, BIT 2009),
-  /// in four FP instructions with no trip through the integer unit. Tiny,
-  /// infinite and NaN x take the bit-level path.
+  /// Computed as x - phi |x|, phi = u(1 + 2u) (Rump, Zimmermann, Boldo and
+  /// Melquiond, BIT 2009, without their subnormal eta): with 2^e <= |x|,
+  /// fl(phi |x|) >= u 2^e (1 + 2u), a number just above half an ulp of x, so
+  /// x - fl(phi |x|) rounds to next_down(x) or below: two FP instructions,
+  /// no trip through the integer unit, no subnormal operand (which some CPUs
+  /// handle in microcode), and still a bound when the compiler contracts the
+  /// two into one fused multiply-add (that only skips the product's
+  /// rounding). Tiny, infinite and NaN x take the bit-level path.
   template <std::floating_point T>
   static constexpr T down(T x) noexcept {
     const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_down(x);
-    return x - (a * phi<T> + eta<T>);
+    return x - a * phi<T>;
   }
   template <std::floating_point T>
   static constexpr T up(T x) noexcept {
     const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_up(x);
-    return x + (a * phi<T> + eta<T>);
+    return x + a * phi<T>;
   }
   /// Bounds for libm results (exp, log, sin, cos): glibc documents errors of
   /// up to one ulp for these, so one step could land exactly on the true

@@ -321,6 +321,41 @@ private:
   root_stats stats_;
 };
 
+/// Input k of a computation in X: a fresh symbol for affine, position k
+/// for reduced_affine (nothing for intervals).
+template <class X>
+auto input_symbol(std::size_t k) {
+  if constexpr (affine_number<X>) {
+    (void)k;
+    return noise_symbol::fresh();
+  } else {
+    return k;
+  }
+}
+
+/// The paper's Section 5: with t = t0 + t1 e on [lo, hi] (t0, t1 the
+/// outward mid and radius of [lo, hi]) and f = f0 + f1 e + (rest of radius
+/// R), a zero needs |f0 + f1 e| <= R, so e lies in [(-R - f0)/f1, (R - f0)/f1].
+/// Narrows [lo, hi] to that parallelogram; false: no root in it. Computed in
+/// outward rounding whatever X rounds with, so narrowing never loses a root.
+template <affine_form X>
+bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
+            typename X::value_type& hi) {
+  using T = typename X::value_type;
+  using safe = interval<T, rounding::outward>;
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
+  if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf) || f1 == 0) return true;
+  const safe e = intersect((safe(-r, r) - f0) / f1, safe(T(-1), T(1)));
+  if (e.is_empty()) return false;
+  const safe t(lo, hi);
+  const safe narrowed = intersect(mid(t) + (lo == hi ? T(0) : rad(t)) * e, t);
+  if (narrowed.is_empty()) return false;
+  lo = narrowed.lower();
+  hi = narrowed.upper();
+  return true;
+}
+
 /// The iterative search shared by first_root and all_roots.
 template <inclusion_number X, class F>
 class root_search {
@@ -347,7 +382,7 @@ public:
   /// exhausted. A budget root is the last one.
   std::optional<root_estimate<T>> next() {
     auto& stack = stack_;
-    const noise_symbol t_symbol = t_symbol_;
+    const auto t_symbol = t_symbol_;
     while (!stack.empty()) {
       auto [lo, hi] = stack.pop();
       if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
@@ -362,7 +397,7 @@ public:
       // A bounded inclusion means no pole in the piece: only then can a sign
       // change prove a root (1/(t - 1) changes sign at t = 1 with no root).
       bool bounded = to_interval(fx).is_bounded();
-      if constexpr (affine_number<X>) {
+      if constexpr (affine_form<X>) {
         // AA turns an overflow anywhere into "entire"; IA keeps the bounded
         // side, so where AA sees nothing it gets a second opinion.
         if (!bounded) {
@@ -372,7 +407,7 @@ public:
           bounded = second.is_bounded();
         }
       }
-      if constexpr (affine_number<X>)
+      if constexpr (affine_form<X>)
         if (opt_.narrowing && !narrow(fx, t_symbol, lo, hi)) continue;
 
       // 2. Small enough, or not splittable: a candidate.
@@ -409,30 +444,14 @@ private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
 
   /// t on [lo, hi] in X; for affine t0 + t1 e on the held symbol.
-  X variable(T lo, T hi, noise_symbol s) const {
-    if constexpr (affine_number<X>) {
+  template <class Symbol>
+  X variable(T lo, T hi, Symbol s) const {
+    if constexpr (affine_form<X>) {
       const safe t(lo, hi);
       return X(mid(t), lo == hi ? T(0) : rad(t), s);
     } else {
       return X(lo, hi);
     }
-  }
-
-  /// The paper's Section 5: with t = t0 + t1 e and f = f0 + f1 e + (rest of
-  /// radius R), a zero needs |f0 + f1 e| <= R, so e lies in
-  /// [(-R - f0)/f1, (R - f0)/f1]. Computed in outward rounding whatever X
-  /// rounds with, so narrowing never loses a root. False: no root.
-  bool narrow(const X& fx, noise_symbol s, T& lo, T& hi) const {
-    const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
-    if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf) || f1 == 0) return true;
-    const safe e = intersect((safe(-r, r) - f0) / f1, safe(T(-1), T(1)));
-    if (e.is_empty()) return false;
-    const safe t(lo, hi);
-    const safe narrowed = intersect(mid(t) + (lo == hi ? T(0) : rad(t)) * e, t);
-    if (narrowed.is_empty()) return false;
-    lo = narrowed.lower();
-    hi = narrowed.upper();
-    return true;
   }
 
   F& f_;
@@ -442,7 +461,7 @@ private:
   root_stats& stats_ = points_.stats();
   piece_stack<T> stack_;
   // One symbol for t serves every piece: forms of different pieces never meet.
-  noise_symbol t_symbol_ = noise_symbol::fresh();
+  decltype(input_symbol<X>(0)) t_symbol_ = input_symbol<X>(0);
 };
 
 } // namespace detail
