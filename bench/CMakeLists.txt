@@ -18,7 +18,7 @@ set(rangecast_build_flags "${CMAKE_BUILD_TYPE}: ${rangecast_build_flags}")
 add_executable(rangecast_bench_arith arith.cpp)
 set_target_properties(rangecast_bench_arith PROPERTIES OUTPUT_NAME arith)
 target_link_libraries(rangecast_bench_arith PRIVATE
-  rangecast::rangecast rangecast_warnings benchmark::benchmark Boost::headers)
+  rangecast::raycast rangecast_warnings benchmark::benchmark Boost::headers)
 target_compile_definitions(rangecast_bench_arith PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 

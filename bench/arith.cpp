@@ -1,12 +1,14 @@
 // bench/arith.cpp: the cost of one inclusion evaluation, rangecast against
 // Boost.Interval, side by side in one run of one binary.
 //
-// Workload: the Mitchell surface
-//   h(x,y,z) = 4(x^4 + (y^2+z^2)^2) + 17x^2(y^2+z^2) - 20(x^2+y^2+z^2) + 17
-// on one ray segment x,y,z = E + t*v, t an interval around the ray's first hit:
-// the evaluation a ray caster's root finder repeats millions of times. Every
-// variant runs the same generic code. The summary gives the median time, the
-// ratio to the matching Boost mode, and the range each variant computed.
+// Workloads: the Mitchell, Torus and expanded Double torus surfaces (the
+// catalog's call operators, surfaces.hpp) on a ray segment x,y,z = E + t*v
+// through the middle of each surface's view, t an interval around the ray's
+// first hit: the evaluation a ray caster's root finder repeats millions of
+// times. Every variant runs the same generic code. The summary gives the
+// median time, the ratio to the matching Boost mode (or to outward IA), and
+// the range each variant computed; then the cost of a normal at a hit, by
+// three directional duals or one dual with three partials.
 // Limits: one segment, so every branch is perfectly predicted (as for coherent
 // rays); iterations are independent, so an out-of-order CPU overlaps them (this
 // is throughput, not latency); it times evaluation, not root finding (that is
@@ -16,7 +18,10 @@
 #include <boost/version.hpp>
 
 #include <rangecast/affine.hpp>
+#include <rangecast/dual.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/reduced_affine.hpp>
+#include <rangecast/surfaces.hpp>
 
 #include <array>
 #include <cmath>
@@ -58,80 +63,86 @@ using boost_exact_strict =
     bi::change_rounding<boost_protected,
                         bi::save_state_nothing<bi::rounded_arith_exact<double>>>::type;
 
-// ---- the workload, written once for every number type ----
+// ---- the workloads: Table 1 surfaces on a ray, one generic code for every type ----
 
-/// The Mitchell surface, x^2 and y^2+z^2 shared as a user would write it. The
-/// constants are doubles: Boost's mixed operators deduce T and reject an int.
-const auto mitchell = [](auto x, auto y, auto z) {
-  using rangecast::pow;
-  using rangecast::sqr;
-  const auto x2 = sqr(x);
-  const auto r2 = sqr(y) + sqr(z);
-  return 4.0 * (pow(x, 4) + sqr(r2)) + 17.0 * x2 * r2 - 20.0 * (x2 + r2) + 17.0;
-};
-
+/// A ray through the middle of a surface's own view, and a segment of it
+/// around its first hit: the evaluation a ray caster's root finder repeats
+/// millions of times.
 struct ray_segment {
+  const char* surface;
   std::array<double, 3> eye;
   std::array<double, 3> dir; // unit length
   double t_lo, t_hi;
+  double hit; // the first hit, by sampling and bisection on doubles
 };
 
-/// E = (0.3, 0.2, -4) looking at the origin, t in [1.8, 2.3]: h changes sign
-/// there, so the segment holds the ray's first hit (first_hit() finds it).
-ray_segment make_ray() {
-  const std::array<double, 3> eye{0.3, 0.2, -4.0};
-  const double norm = std::hypot(eye[0], eye[1], eye[2]);
-  return {eye, {-eye[0] / norm, -eye[1] / norm, -eye[2] / norm}, 1.8, 2.3};
-}
-
 /// h at E + t*v, for a point t (double) or a segment t (an interval type).
-template <class Number>
-Number h_at(const ray_segment& s, const Number& t) {
+template <class Surface, class Number>
+Number h_at(const Surface& h, const ray_segment& s, const Number& t) {
   const auto at = [&](int i) { return t * s.dir[i] + s.eye[i]; };
-  return mitchell(at(0), at(1), at(2));
+  return h(at(0), at(1), at(2));
 }
 
-/// t = [lo, hi] as a Number: an interval from its bounds; a number type built
-/// on intervals (affine: a form on a fresh noise symbol) from that interval.
+template <class Surface>
+ray_segment make_ray(const Surface& h) {
+  const rangecast::scene view = h.view();
+  const glm::dvec3 d = glm::normalize(view.view.target - view.view.eye);
+  ray_segment s{Surface::name.data(), {view.view.eye.x, view.view.eye.y, view.view.eye.z},
+                {d.x, d.y, d.z}, 0, 0, 0};
+  const auto span = rangecast::clip(view.bounds, view.view.eye, d);
+  const double a = span ? span->first : 0, b = span ? span->second : 1;
+  // The first sign change on a fine grid, refined by bisection.
+  double lo = a, hi = b;
+  const int steps = 4096;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = a + (b - a) * k / steps;
+    if ((h_at(h, s, t) > 0) != (h_at(h, s, a) > 0)) {
+      lo = a + (b - a) * (k - 1) / steps, hi = t;
+      break;
+    }
+  }
+  const bool lo_positive = h_at(h, s, lo) > 0;
+  for (int i = 0; i < 60; ++i) {
+    const double m = (lo + hi) / 2;
+    ((h_at(h, s, m) > 0) == lo_positive ? lo : hi) = m;
+  }
+  s.hit = lo;
+  // The segment's width scales with the box: 0.5 for Mitchell's.
+  const double half = view.bounds.diagonal() / 28;
+  s.t_lo = s.hit - half;
+  s.t_hi = s.hit + half;
+  return s;
+}
+
+/// t = [lo, hi] as a Number: an interval from its bounds; an affine form on
+/// a fresh symbol, a reduced one on its symbol 0 (the ray parameter's).
 template <class Number>
 Number segment(double lo, double hi) {
-  if constexpr (requires { typename Number::interval_type; })
+  if constexpr (rangecast::reduced_affine_number<Number>) {
+    const rangecast::interval<double> t(lo, hi);
+    return Number(mid(t), rad(t), 0);
+  } else if constexpr (requires { typename Number::interval_type; }) {
     return Number(typename Number::interval_type(lo, hi));
-  else
+  } else {
     return Number(lo, hi);
-}
-
-/// The inclusion evaluation being timed: h on the whole segment.
-template <class Number>
-Number h_on_ray(const ray_segment& s) {
-  return h_at(s, segment<Number>(s.t_lo, s.t_hi));
-}
-
-/// The root in the segment, by bisection on doubles: printed to show the ray hits.
-double first_hit(const ray_segment& s) {
-  double a = s.t_lo, b = s.t_hi;
-  const bool a_positive = h_at(s, a) > 0;
-  for (int i = 0; i < 60; ++i) {
-    const double m = (a + b) / 2;
-    ((h_at(s, m) > 0) == a_positive ? a : b) = m;
   }
-  return a;
 }
 
-// ---- one benchmark per number type ----
+// ---- one benchmark per (surface, number type) ----
 
 /// What a number type needs alive around an evaluation; nothing for most.
 struct no_guard {};
 
-template <class Number, class Guard>
+template <class Surface, class Number, class Guard>
 void bench_eval(benchmark::State& state) {
-  ray_segment s = make_ray();
+  const Surface h;
+  ray_segment s = make_ray(h);
   for (auto _ : state) {
     // Boost fast mode: the rounding mode is saved, set and restored once per evaluation.
     [[maybe_unused]] const Guard guard;
     // s "may have changed" (after the guard): nothing is folded or hoisted out of the loop.
     benchmark::DoNotOptimize(s);
-    Number r = h_on_ray<Number>(s);
+    Number r = h_at(h, s, segment<Number>(s.t_lo, s.t_hi));
     benchmark::DoNotOptimize(r);
   }
 }
@@ -139,12 +150,13 @@ void bench_eval(benchmark::State& state) {
 /// The range one evaluation computes, exactly as in the loop above: the ray is
 /// made before the guard (in round-to-nearest) and opaque after it, else GCC
 /// folds Boost's operations at compile time, in round-to-nearest.
-template <class Number, class Guard>
+template <class Surface, class Number, class Guard>
 std::pair<double, double> range_of() {
-  ray_segment s = make_ray();
+  const Surface h;
+  ray_segment s = make_ray(h);
   [[maybe_unused]] const Guard guard;
   benchmark::DoNotOptimize(s);
-  const Number r = h_on_ray<Number>(s);
+  const Number r = h_at(h, s, segment<Number>(s.t_lo, s.t_hi));
   if constexpr (requires { to_interval(r); }) {
     const auto i = to_interval(r);
     return {i.lower(), i.upper()};
@@ -154,35 +166,70 @@ std::pair<double, double> range_of() {
 }
 
 struct variant {
-  const char* name;
-  const char* baseline; // the variant whose time the ratio divides by, or nullptr
+  std::string name;     // surface/variant
+  std::string baseline; // the variant whose time the ratio divides by, or ""
   void (*run)(benchmark::State&);
   std::pair<double, double> (*range)();
 };
 
-template <class Number, class Guard = no_guard>
-constexpr variant make_variant(const char* name, const char* baseline = nullptr) {
-  return {name, baseline, bench_eval<Number, Guard>, range_of<Number, Guard>};
+template <class Surface, class Number, class Guard = no_guard>
+variant make_variant(const char* name, const char* baseline = "") {
+  const std::string prefix = std::string(Surface::name) + "/";
+  return {prefix + name, *baseline ? prefix + baseline : std::string(),
+          bench_eval<Surface, Number, Guard>, range_of<Surface, Number, Guard>};
 }
 
-// One line per number type. The targets: each rangecast policy no slower than
-// its Boost counterpart (ratio <= 1).
-const variant variants[] = {
-    make_variant<rangecast::interval<double, rangecast::rounding::outward>>("rangecast/outward",
-                                                                            "boost/fast"),
-    make_variant<rangecast::interval<double, rangecast::rounding::none>>("rangecast/none",
-                                                                         "boost/exact"),
-    make_variant<boost_fast, boost_protected::traits_type::rounding>("boost/fast"),
-    make_variant<boost_exact>("boost/exact"),
-    make_variant<boost_exact_strict>("boost/exact-strict"),
-    // Affine arithmetic: reduced (one symbol, t's), middle, and full for this
-    // function (it makes 13 symbols), each against rangecast's outward interval.
-    make_variant<rangecast::affine<double, 1>>("rangecast/affine1", "rangecast/outward"),
-    make_variant<rangecast::affine<double, 4>>("rangecast/affine4", "rangecast/outward"),
-    make_variant<rangecast::affine<double, 16>>("rangecast/affine16", "rangecast/outward"),
-    make_variant<rangecast::affine<double, 16, rangecast::rounding::none>>(
-        "rangecast/affine16-none", "rangecast/none"),
-};
+namespace rc = rangecast;
+
+/// One line per number type, for one surface. The targets: each rangecast
+/// policy no slower than its Boost counterpart (ratio <= 1), reduced AA at
+/// most twice outward IA.
+template <class Surface>
+std::vector<variant> variants_of() {
+  return {
+      make_variant<Surface, rc::interval<double, rc::rounding::outward>>("rangecast/outward",
+                                                                         "boost/fast"),
+      make_variant<Surface, rc::interval<double, rc::rounding::none>>("rangecast/none",
+                                                                      "boost/exact"),
+      make_variant<Surface, boost_fast, boost_protected::traits_type::rounding>("boost/fast"),
+      make_variant<Surface, boost_exact>("boost/exact"),
+      make_variant<Surface, boost_exact_strict>("boost/exact-strict"),
+      // Affine arithmetic: reduced (its own type; and the general one with one
+      // symbol, as it was before that type), and full for these functions
+      // (they make up to 16 symbols), each against outward intervals.
+      make_variant<Surface, rc::reduced_affine<double>>("rangecast/reduced", "rangecast/outward"),
+      make_variant<Surface, rc::affine<double, 1>>("rangecast/affine1", "rangecast/outward"),
+      make_variant<Surface, rc::affine<double, 16>>("rangecast/affine16", "rangecast/outward"),
+      make_variant<Surface, rc::affine<double, 16, rc::rounding::none>>("rangecast/affine16-none",
+                                                                         "rangecast/none"),
+  };
+}
+
+// ---- the normal at a hit: three directional duals, or one with three partials ----
+
+template <std::size_t N>
+void bench_normal(benchmark::State& state) {
+  const rc::surfaces::mitchell h;
+  const ray_segment s = make_ray(h);
+  std::array<double, 3> p{};
+  for (int i = 0; i < 3; ++i)
+    p[size_t(i)] = s.eye[size_t(i)] + s.hit * s.dir[size_t(i)];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p);
+    std::array<double, 3> g;
+    if constexpr (N == 1) {
+      using d = rc::dual<double>;
+      g = {h(d::variable(p[0]), d(p[1]), d(p[2])).derivative(),
+           h(d(p[0]), d::variable(p[1]), d(p[2])).derivative(),
+           h(d(p[0]), d(p[1]), d::variable(p[2])).derivative()};
+    } else {
+      using d = rc::dual<double, 3>;
+      const d f = h(d::variable(p[0], 0), d::variable(p[1], 1), d::variable(p[2], 2));
+      g = {f.partial(0), f.partial(1), f.partial(2)};
+    }
+    benchmark::DoNotOptimize(g);
+  }
+}
 
 // ---- output ----
 
@@ -206,29 +253,46 @@ public:
 };
 
 void print_header() {
-  const ray_segment s = make_ray();
-  std::printf("bench/arith: one inclusion evaluation of the Mitchell surface on a ray segment\n");
+  std::printf("bench/arith: one inclusion evaluation of a Table 1 surface on a ray segment\n");
   bench::print_machine(1);
   std::printf("against:  Boost.Interval %s\n", BOOST_LIB_VERSION);
-  std::printf("ray:      E = (%g, %g, %g), v = -E/|E| = (%.6f, %.6f, %.6f)\n", s.eye[0], s.eye[1],
-              s.eye[2], s.dir[0], s.dir[1], s.dir[2]);
-  std::printf("segment:  t in [%g, %g] (width %g), holds the first hit t = %.6f\n\n", s.t_lo,
-              s.t_hi, s.t_hi - s.t_lo, first_hit(s));
+  const auto ray = [](const auto& h) {
+    const ray_segment s = make_ray(h);
+    std::printf("ray:      %-18s E = (%g, %g, %g), v = (%.6f, %.6f, %.6f), t in [%.6f, %.6f]"
+                " around the first hit t = %.6f\n",
+                s.surface, s.eye[0], s.eye[1], s.eye[2], s.dir[0], s.dir[1], s.dir[2], s.t_lo,
+                s.t_hi, s.hit);
+  };
+  ray(rc::surfaces::mitchell{});
+  ray(rc::surfaces::torus{});
+  ray(rc::surfaces::double_torus_plus{});
+  std::printf("\n");
 }
 
-void print_summary(const summary_reporter& rep) {
-  std::printf("\n%-18s %9s %6s  %-17s %5s   %-42s %s\n", "variant", "median ns", "cv", "ratio to",
-              "ratio", "range [lo, hi]", "width");
+void print_summary(const summary_reporter& rep, const std::vector<variant>& variants) {
+  std::printf("\n%-36s %9s %6s  %-30s %5s   %-42s %s\n", "variant", "median ns", "cv",
+              "ratio to", "ratio", "range [lo, hi]", "width");
   for (const variant& v : variants) {
     if (!rep.median_ns.count(v.name)) continue; // filtered out
     const double t = rep.median_ns.at(v.name);
     const auto [lo, hi] = v.range();
     char cv[16] = "-", ratio[16] = "-";
     if (rep.cv.count(v.name)) std::snprintf(cv, sizeof cv, "%.1f%%", 100 * rep.cv.at(v.name));
-    if (v.baseline && rep.median_ns.count(v.baseline))
+    if (!v.baseline.empty() && rep.median_ns.count(v.baseline))
       std::snprintf(ratio, sizeof ratio, "%.2f", t / rep.median_ns.at(v.baseline));
-    std::printf("%-18s %9.2f %6s  %-17s %5s   [%.17g, %.17g] %.16g\n", v.name, t, cv,
-                v.baseline ? v.baseline : "", ratio, lo, hi, hi - lo);
+    std::printf("%-36s %9.2f %6s  %-30s %5s   [%.17g, %.17g] %.16g\n", v.name.c_str(), t, cv,
+                v.baseline.c_str(), ratio, lo, hi, hi - lo);
+  }
+  const char* duals = "normal/3-duals";
+  for (const char* name : {duals, "normal/gradient"}) {
+    if (!rep.median_ns.count(name)) continue;
+    const bool gradient = name != duals;
+    char cv[16] = "-", ratio[16] = "-";
+    if (rep.cv.count(name)) std::snprintf(cv, sizeof cv, "%.1f%%", 100 * rep.cv.at(name));
+    if (gradient && rep.median_ns.count(duals))
+      std::snprintf(ratio, sizeof ratio, "%.2f", rep.median_ns.at(name) / rep.median_ns.at(duals));
+    std::printf("%-36s %9.2f %6s  %-30s %5s\n", name, rep.median_ns.at(name), cv,
+                gradient ? duals : "", ratio);
   }
 }
 
@@ -247,10 +311,16 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
 
   print_header();
+  std::vector<variant> variants;
+  for (auto&& list : {variants_of<rc::surfaces::mitchell>(), variants_of<rc::surfaces::torus>(),
+                      variants_of<rc::surfaces::double_torus_plus>()})
+    variants.insert(variants.end(), list.begin(), list.end());
   for (const variant& v : variants)
-    benchmark::RegisterBenchmark(v.name, v.run);
+    benchmark::RegisterBenchmark(v.name.c_str(), v.run);
+  benchmark::RegisterBenchmark("normal/3-duals", bench_normal<1>);
+  benchmark::RegisterBenchmark("normal/gradient", bench_normal<3>);
   summary_reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  print_summary(reporter);
+  print_summary(reporter, variants);
   benchmark::Shutdown();
 }

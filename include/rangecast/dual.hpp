@@ -1,17 +1,21 @@
 // rangecast/dual.hpp: forward-mode derivatives over any number type.
 //
 // dual<X> carries a value and a derivative, both of type X (double,
-// interval, affine). Evaluating f on dual<interval> with derivative seed 1
-// gives F, an inclusion of f, and G, an inclusion of f', in one pass: the
-// derivative test of the paper's hybrid method (Section 6) and interval
-// Newton need nothing written by hand (the paper used Maple for this).
-// Limits: first derivatives only, one direction per evaluation; where f is
-// not differentiable (abs at 0, sqrt at 0) the derivative encloses the
+// interval, affine); dual<X, N> a value and N partials (dual<double, 3>: the
+// gradient of h(x, y, z) in one evaluation). Evaluating f on dual<interval>
+// with derivative seed 1 gives F, an inclusion of f, and G, an inclusion of
+// f', in one pass: the derivative test of the paper's hybrid method
+// (Section 6) and interval Newton need nothing written by hand (the paper
+// used Maple for this). Limits: first derivatives only; where f is not
+// differentiable (abs at 0, sqrt at 0) the derivative encloses the
 // one-sided slopes, or is entire.
 #pragma once
 
+#include <array>
 #include <concepts>
+#include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #include "scalar.hpp"
 
@@ -51,51 +55,81 @@ X sign_enclosure(const X& x) {
 
 } // namespace detail
 
-/// A value and its derivative: the number f(x) and f'(x) * dx together.
-template <class X>
+/// A value and its derivatives: f(x) and the N partials of f together
+/// (N = 1: f'(x) dx, the derivative along one direction; N = 3: the
+/// gradient of h(x, y, z) in one pass, where N = 1 needs three).
+template <class X, std::size_t N = 1>
 class dual {
+  static_assert(N >= 1 && N <= 8, "dual carries 1 to 8 partials");
+
 public:
   using value_type = X;
   using scalar_type = typename detail::scalar_of<X>::type;
+  static constexpr std::size_t partials = N;
 
   constexpr dual() = default;
-  /// A constant: derivative 0.
-  constexpr dual(X value) : v_(value), d_(scalar_type(0)) {}
-  constexpr dual(scalar_type value) requires(!std::same_as<X, scalar_type>)
-      : v_(value), d_(scalar_type(0)) {}
-  constexpr dual(X value, X derivative) : v_(value), d_(derivative) {}
-  /// The variable we differentiate by: derivative 1.
-  static constexpr dual variable(X value) { return dual(value, X(scalar_type(1))); }
+  /// A constant: every partial 0.
+  constexpr dual(X value) : v_(value) { d_.fill(X(scalar_type(0))); }
+  constexpr dual(scalar_type value) requires(!std::same_as<X, scalar_type>) : v_(value) {
+    d_.fill(X(scalar_type(0)));
+  }
+  /// A value and its derivative (one partial).
+  constexpr dual(X value, X derivative) requires(N == 1) : v_(value), d_{derivative} {}
+  /// The variable partial i differentiates by: that partial 1, the others 0.
+  static constexpr dual variable(X value, std::size_t i = 0) {
+    dual x(value);
+    x.d_[i] = X(scalar_type(1));
+    return x;
+  }
 
   constexpr const X& value() const noexcept { return v_; }
-  constexpr const X& derivative() const noexcept { return d_; }
+  /// The derivative (partial 0).
+  constexpr const X& derivative() const noexcept { return d_[0]; }
+  /// Partial i.
+  constexpr const X& partial(std::size_t i) const noexcept { return d_[i]; }
 
   // ---- arithmetic: the rules of differentiation ----
 
   friend constexpr dual operator+(const dual& x) { return x; }
-  friend constexpr dual operator-(const dual& x) { return {-x.v_, -x.d_}; }
+  friend constexpr dual operator-(const dual& x) {
+    return x.map(-x.v_, [](const X& d) { return -d; });
+  }
   friend constexpr dual operator+(const dual& x, const dual& y) {
-    return {x.v_ + y.v_, x.d_ + y.d_};
+    return x.zip(y, x.v_ + y.v_, [](const X& a, const X& b) { return a + b; });
   }
   friend constexpr dual operator-(const dual& x, const dual& y) {
-    return {x.v_ - y.v_, x.d_ - y.d_};
+    return x.zip(y, x.v_ - y.v_, [](const X& a, const X& b) { return a - b; });
   }
   friend constexpr dual operator*(const dual& x, const dual& y) {
-    return {x.v_ * y.v_, x.d_ * y.v_ + x.v_ * y.d_};
+    return x.zip(y, x.v_ * y.v_, [&](const X& a, const X& b) { return a * y.v_ + x.v_ * b; });
   }
   /// (x/y)' = (x' - (x/y) y') / y.
   friend constexpr dual operator/(const dual& x, const dual& y) {
     const X q = x.v_ / y.v_;
-    return {q, (x.d_ - q * y.d_) / y.v_};
+    return x.zip(y, q, [&](const X& a, const X& b) { return (a - q * b) / y.v_; });
   }
 
-  friend constexpr dual operator+(const dual& x, scalar_type c) { return {x.v_ + c, x.d_}; }
-  friend constexpr dual operator+(scalar_type c, const dual& x) { return {c + x.v_, x.d_}; }
-  friend constexpr dual operator-(const dual& x, scalar_type c) { return {x.v_ - c, x.d_}; }
-  friend constexpr dual operator-(scalar_type c, const dual& x) { return {c - x.v_, -x.d_}; }
-  friend constexpr dual operator*(const dual& x, scalar_type c) { return {x.v_ * c, x.d_ * c}; }
-  friend constexpr dual operator*(scalar_type c, const dual& x) { return {c * x.v_, c * x.d_}; }
-  friend constexpr dual operator/(const dual& x, scalar_type c) { return {x.v_ / c, x.d_ / c}; }
+  friend constexpr dual operator+(const dual& x, scalar_type c) {
+    return x.map(x.v_ + c, [](const X& d) { return d; });
+  }
+  friend constexpr dual operator+(scalar_type c, const dual& x) {
+    return x.map(c + x.v_, [](const X& d) { return d; });
+  }
+  friend constexpr dual operator-(const dual& x, scalar_type c) {
+    return x.map(x.v_ - c, [](const X& d) { return d; });
+  }
+  friend constexpr dual operator-(scalar_type c, const dual& x) {
+    return x.map(c - x.v_, [](const X& d) { return -d; });
+  }
+  friend constexpr dual operator*(const dual& x, scalar_type c) {
+    return x.map(x.v_ * c, [c](const X& d) { return d * c; });
+  }
+  friend constexpr dual operator*(scalar_type c, const dual& x) {
+    return x.map(c * x.v_, [c](const X& d) { return c * d; });
+  }
+  friend constexpr dual operator/(const dual& x, scalar_type c) {
+    return x.map(x.v_ / c, [c](const X& d) { return d / c; });
+  }
   friend constexpr dual operator/(scalar_type c, const dual& x) { return dual(c) / x; }
 
   dual& operator+=(const dual& y) { return *this = *this + y; }
@@ -103,37 +137,57 @@ public:
   dual& operator*=(const dual& y) { return *this = *this * y; }
   dual& operator/=(const dual& y) { return *this = *this / y; }
 
-  // ---- functions: f(v) and f'(v) * d ----
+  // ---- functions: f(v), and each partial times f'(v) ----
 
-  friend constexpr dual sqr(const dual& x) { return {sqr(x.v_), scalar_type(2) * x.v_ * x.d_}; }
+  friend constexpr dual sqr(const dual& x) {
+    const X slope = scalar_type(2) * x.v_;
+    return x.map(sqr(x.v_), [&](const X& d) { return slope * d; });
+  }
   friend constexpr dual pow(const dual& x, int n) {
     if (n == 0) return dual(scalar_type(1));
-    return {pow(x.v_, n), scalar_type(n) * pow(x.v_, n - 1) * x.d_};
+    const X slope = scalar_type(n) * pow(x.v_, n - 1);
+    return x.map(pow(x.v_, n), [&](const X& d) { return slope * d; });
   }
   friend dual sqrt(const dual& x) {
     const X s = sqrt(x.v_);
-    return {s, x.d_ / (scalar_type(2) * s)};
+    const X twice = scalar_type(2) * s;
+    return x.map(s, [&](const X& d) { return d / twice; });
   }
   friend dual exp(const dual& x) {
     const X e = exp(x.v_);
-    return {e, e * x.d_};
+    return x.map(e, [&](const X& d) { return e * d; });
   }
-  friend dual log(const dual& x) { return {log(x.v_), x.d_ / x.v_}; }
-  friend dual sin(const dual& x) { return {sin(x.v_), cos(x.v_) * x.d_}; }
-  friend dual cos(const dual& x) { return {cos(x.v_), -sin(x.v_) * x.d_}; }
+  friend dual log(const dual& x) {
+    return x.map(log(x.v_), [&](const X& d) { return d / x.v_; });
+  }
+  friend dual sin(const dual& x) {
+    const X c = cos(x.v_);
+    return x.map(sin(x.v_), [&](const X& d) { return c * d; });
+  }
+  friend dual cos(const dual& x) {
+    const X s = -sin(x.v_);
+    return x.map(cos(x.v_), [&](const X& d) { return s * d; });
+  }
   /// |x|' = sign(x) x': across 0 the slope encloses [-1, 1].
-  friend dual abs(const dual& x) { return {abs(x.v_), detail::sign_enclosure(x.v_) * x.d_}; }
+  friend dual abs(const dual& x) {
+    const X sign = detail::sign_enclosure(x.v_);
+    return x.map(abs(x.v_), [&](const X& d) { return sign * d; });
+  }
   /// Where the order is uncertain the value is min of the values, and the
   /// derivative that of (x + y - |x - y|) / 2, which encloses both slopes.
   friend dual min(const dual& x, const dual& y) {
     if (certainly_le(x.v_, y.v_)) return x;
     if (certainly_le(y.v_, x.v_)) return y;
-    return {min(x.v_, y.v_), ((x + y - abs(x - y)) * scalar_type(0.5)).d_};
+    dual z = (x + y - abs(x - y)) * scalar_type(0.5);
+    z.v_ = min(x.v_, y.v_);
+    return z;
   }
   friend dual max(const dual& x, const dual& y) {
     if (certainly_ge(x.v_, y.v_)) return x;
     if (certainly_ge(y.v_, x.v_)) return y;
-    return {max(x.v_, y.v_), ((x + y + abs(x - y)) * scalar_type(0.5)).d_};
+    dual z = (x + y + abs(x - y)) * scalar_type(0.5);
+    z.v_ = max(x.v_, y.v_);
+    return z;
   }
 
   // ---- measures and comparisons: of the value ----
@@ -173,8 +227,28 @@ public:
   }
 
 private:
+  struct raw_tag {};
+  constexpr dual(raw_tag, const X& v, std::array<X, N> d) : v_(v), d_(std::move(d)) {}
+
+  /// A dual with value v and partials f(d_i), built in place.
+  template <class F>
+  constexpr dual map(const X& v, F f) const {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return dual(raw_tag{}, v, std::array<X, N>{f(d_[I])...});
+    }
+    (std::make_index_sequence<N>{});
+  }
+  /// A dual with value v and partials f(d_i, y.d_i).
+  template <class F>
+  constexpr dual zip(const dual& y, const X& v, F f) const {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return dual(raw_tag{}, v, std::array<X, N>{f(d_[I], y.d_[I])...});
+    }
+    (std::make_index_sequence<N>{});
+  }
+
   X v_{};
-  X d_{};
+  std::array<X, N> d_{};
 };
 
 } // namespace rangecast

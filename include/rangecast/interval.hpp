@@ -72,22 +72,22 @@ public:
   // ---- arithmetic: each computed bound goes through Rounding ----
 
   friend constexpr interval operator+(const interval& x) noexcept { return x; }
-  friend constexpr interval operator-(const interval& x) noexcept { return {-x.hi_, -x.lo_, raw}; }
+  friend RANGECAST_INLINE constexpr interval operator-(const interval& x) noexcept { return {-x.hi_, -x.lo_, raw}; }
 
-  friend constexpr interval operator+(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator+(const interval& x, const interval& y) noexcept {
     return checked(Rounding::down(x.lo_ + y.lo_), Rounding::up(x.hi_ + y.hi_));
   }
-  friend constexpr interval operator-(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator-(const interval& x, const interval& y) noexcept {
     return checked(Rounding::down(x.lo_ - y.hi_), Rounding::up(x.hi_ - y.lo_));
   }
-  friend constexpr interval operator+(const interval& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator+(const interval& x, T c) noexcept {
     return checked(Rounding::down(x.lo_ + c), Rounding::up(x.hi_ + c));
   }
-  friend constexpr interval operator+(T c, const interval& x) noexcept { return x + c; }
-  friend constexpr interval operator-(const interval& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator+(T c, const interval& x) noexcept { return x + c; }
+  friend RANGECAST_INLINE constexpr interval operator-(const interval& x, T c) noexcept {
     return checked(Rounding::down(x.lo_ - c), Rounding::up(x.hi_ - c));
   }
-  friend constexpr interval operator-(T c, const interval& x) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator-(T c, const interval& x) noexcept {
     return checked(Rounding::down(c - x.hi_), Rounding::up(c - x.lo_));
   }
 
@@ -97,7 +97,7 @@ public:
   /// 0 * inf counts as 0 there; but entire times anything, zero included,
   /// stays entire. A NaN product (0 * inf) or an empty factor, both shown
   /// by bounds out of order, takes the careful path.
-  friend constexpr interval operator*(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator*(const interval& x, const interval& y) noexcept {
     const T a = x.lo_, b = x.hi_, c = y.lo_, d = y.hi_;
     T lo, hi;
     if (a >= 0) {
@@ -126,13 +126,13 @@ public:
       return multiply_with_infinities(x, y);
     return {Rounding::down(lo), Rounding::up(hi), raw};
   }
-  friend constexpr interval operator*(const interval& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator*(const interval& x, T c) noexcept {
     // A constant's sign is known at compile time: one product per bound.
     if (c > 0 && c < inf) return checked(Rounding::down(x.lo_ * c), Rounding::up(x.hi_ * c));
     if (c < 0 && c > -inf) return checked(Rounding::down(x.hi_ * c), Rounding::up(x.lo_ * c));
     return multiply_slow(x, c);
   }
-  friend constexpr interval operator*(T c, const interval& x) noexcept { return x * c; }
+  friend RANGECAST_INLINE constexpr interval operator*(T c, const interval& x) noexcept { return x * c; }
 
   /// Division by an interval that contains 0 gives entire(): the quotient is
   /// unbounded or undefined there, and entire is the one answer that can
@@ -160,7 +160,7 @@ public:
   // ---- powers ----
 
   /// x^2, tight: [-1, 2]^2 = [0, 4], where x*x would give [-2, 4].
-  friend constexpr interval sqr(const interval& x) noexcept {
+  friend RANGECAST_INLINE constexpr interval sqr(const interval& x) noexcept {
     const T a = x.lo_ * x.lo_, b = x.hi_ * x.hi_;
     if (x.lo_ >= 0) return {nonnegative_down(a), Rounding::up(b), raw};
     if (x.hi_ <= 0) return {nonnegative_down(b), Rounding::up(a), raw};
@@ -342,14 +342,14 @@ private:
 
   /// Bounds fresh from an operation: lo > hi can only come from an empty
   /// operand, and a NaN only from one (empty + entire); NaN becomes entire.
-  static constexpr interval checked(T lo, T hi) noexcept {
+  RANGECAST_INLINE static constexpr interval checked(T lo, T hi) noexcept {
     if (!(lo <= hi)) [[unlikely]]
       return (lo != lo || hi != hi) ? entire() : empty();
     return {lo, hi, raw};
   }
 
   /// A lower bound of a non-negative result, never below zero.
-  static constexpr T nonnegative_down(T v) noexcept { return std::max(T(0), Rounding::down(v)); }
+  RANGECAST_INLINE static constexpr T nonnegative_down(T v) noexcept { return std::max(T(0), Rounding::down(v)); }
 
   /// v^m for v >= 0, rounded down (up) at every step: the bound of a product
   /// of non-negative factors is the product of their bounds.

@@ -4,7 +4,7 @@
 //   interval  [lower, upper] at the stream's precision; "[empty]"
 //   affine    x0 + c1*e1.0 - c2*e1.1 +- d in [lo, hi]: each noise symbol as
 //             e<block>.<index>, the block a thread drew its symbols from
-//   dual      value (d: derivative)
+//   dual      value (d: derivative), or (d: partial 0, partial 1, ...)
 #pragma once
 
 #include <cmath>
@@ -39,9 +39,12 @@ std::ostream& operator<<(std::ostream& os, const affine<T, N, R, A>& x) {
   return os << " +- " << x.error() << " in " << to_interval(x);
 }
 
-template <class X>
-std::ostream& operator<<(std::ostream& os, const dual<X>& x) {
-  return os << x.value() << " (d: " << x.derivative() << ')';
+template <class X, std::size_t N>
+std::ostream& operator<<(std::ostream& os, const dual<X, N>& x) {
+  os << x.value() << " (d: " << x.partial(0);
+  for (std::size_t i = 1; i < N; ++i)
+    os << ", " << x.partial(i);
+  return os << ')';
 }
 
 } // namespace rangecast

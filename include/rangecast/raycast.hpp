@@ -216,24 +216,26 @@ struct along_ray {
   }
 };
 
+/// The number type normals are computed in: a value and three partials.
+using gradient_t = dual<double, 3>;
+
 /// A surface h(x, y, z) that render<X> can cast rays at: callable on three
-/// X, on three doubles and on three dual<double> (the normal).
+/// X, on three doubles and on three dual<double, 3> (the normal).
 template <class H, class X>
 concept implicit_surface =
     inclusion_number<X> && std::invocable<const H&, const X&, const X&, const X&> &&
-    std::invocable<const H&, double, double, double> && std::invocable < const H&,
-        const dual<double>
-&, const dual<double>&, const dual<double>& > ;
+    std::invocable<const H&, double, double, double> &&
+    std::invocable<const H&, const gradient_t&, const gradient_t&, const gradient_t&>;
 
-/// The unit normal of h at p, from the gradient by dual numbers; nullopt where
-/// the gradient vanishes or is not finite (singular points, Steiner's axes).
-/// Out of line: one copy per surface, whichever number types render it.
+/// The unit normal of h at p, from the gradient by dual numbers (three
+/// partials, one evaluation); nullopt where the gradient vanishes or is not
+/// finite (singular points, Steiner's axes). Out of line: one copy per
+/// surface, whichever number types render it.
 template <class H>
 RANGECAST_NOINLINE std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
-  using d = dual<double>;
-  const glm::dvec3 g(h(d::variable(p.x), d(p.y), d(p.z)).derivative(),
-                     h(d(p.x), d::variable(p.y), d(p.z)).derivative(),
-                     h(d(p.x), d(p.y), d::variable(p.z)).derivative());
+  const gradient_t f =
+      h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2));
+  const glm::dvec3 g(f.partial(0), f.partial(1), f.partial(2));
   const double length = glm::length(g);
   if (!(length > 0 && length < std::numeric_limits<double>::infinity())) return std::nullopt;
   return g / length;
@@ -264,7 +266,7 @@ first_root_result<double> cast_ray(const H& h, const glm::dvec3& origin, const g
 // The sentence a surface of the wrong shape is refused with.
 #define RANGECAST_SURFACE_SHAPE                                                                    \
   "h must be callable as h(x, y, z) with three arguments, on the number type, double and "         \
-  "dual<double> alike (a generic lambda [](auto x, auto y, auto z) { ... })"
+  "dual<double, 3> alike (a generic lambda [](auto x, auto y, auto z) { ... })"
 
 namespace detail {
 

@@ -117,15 +117,15 @@ public:
     return z;
   }
 
-  friend constexpr reduced_affine operator+(const reduced_affine& x,
+  friend RANGECAST_INLINE constexpr reduced_affine operator+(const reduced_affine& x,
                                             const reduced_affine& y) noexcept {
     return sum<false>(x, y);
   }
-  friend constexpr reduced_affine operator-(const reduced_affine& x,
+  friend RANGECAST_INLINE constexpr reduced_affine operator-(const reduced_affine& x,
                                             const reduced_affine& y) noexcept {
     return sum<true>(x, y);
   }
-  friend constexpr reduced_affine operator+(const reduced_affine& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator+(const reduced_affine& x, T c) noexcept {
     reduced_affine z = x;
     z.x0_ = x.x0_ + c;
     if constexpr (Rounding::encloses) z.d_ = bound<3>(x.d_ + eps * std::abs(z.x0_));
@@ -138,10 +138,10 @@ public:
   friend constexpr reduced_affine operator-(T c, const reduced_affine& x) noexcept {
     return (-x) + c;
   }
-  friend constexpr reduced_affine operator*(const reduced_affine& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x, T c) noexcept {
     return scale<false>(x, c);
   }
-  friend constexpr reduced_affine operator*(T c, const reduced_affine& x) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator*(T c, const reduced_affine& x) noexcept {
     return scale<false>(x, c);
   }
   friend constexpr reduced_affine operator/(const reduced_affine& x, T c) noexcept {
@@ -160,7 +160,7 @@ public:
   /// x*y with the tighter rule of affine: the shared symbols' e_k^2 lie in
   /// [0, 1], so sum x_k y_k e_k^2 = sum x_k y_k / 2 +- sum |x_k y_k| / 2, and
   /// the other cross terms are bounded by rx*ry - sum |x_k y_k|.
-  friend constexpr reduced_affine operator*(const reduced_affine& x,
+  friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x,
                                             const reduced_affine& y) noexcept {
     reduced_affine z;
     const T x0 = x.x0_, y0 = y.x0_;
@@ -193,7 +193,7 @@ public:
   /// x^2. Chebyshev (the default): the quadratic part (sum x_k e_k + d)^2
   /// lies in [0, r^2], so x0^2 + r^2/2 + 2 x0 sum x_k e_k +- r^2/2 (and
   /// 2 |x0| d). Never x*x. min_range: IA's range, one slope.
-  friend constexpr reduced_affine sqr(const reduced_affine& x) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine sqr(const reduced_affine& x) noexcept {
     if constexpr (detail::is_min_range<Approx>) {
       return unary(
           x, [](const interval_type& iv) { return sqr(iv); },
@@ -358,7 +358,7 @@ private:
 
   /// x + y or x - y: only the sums round (by u|z_k| each).
   template <bool Subtract>
-  static constexpr reduced_affine sum(const reduced_affine& x, const reduced_affine& y) noexcept {
+  RANGECAST_INLINE static constexpr reduced_affine sum(const reduced_affine& x, const reduced_affine& y) noexcept {
     reduced_affine z;
     T abs_z = 0;
     for (std::size_t k = 0; k < K; ++k) {
@@ -374,7 +374,7 @@ private:
 
   /// x * c, or x / c (dividing each coefficient rounds once).
   template <bool Divide>
-  static constexpr reduced_affine scale(const reduced_affine& x, T c) noexcept {
+  RANGECAST_INLINE static constexpr reduced_affine scale(const reduced_affine& x, T c) noexcept {
     if (!(std::abs(c) < inf)) return entire();
     reduced_affine z;
     T abs_z = 0;

@@ -91,14 +91,14 @@ public:
   /// two into one fused multiply-add (that only skips the product's
   /// rounding). Tiny, infinite and NaN x take the bit-level path.
   template <std::floating_point T>
-  static constexpr T down(T x) noexcept {
+  RANGECAST_INLINE static constexpr T down(T x) noexcept {
     const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_down(x);
     return x - a * phi<T>;
   }
   template <std::floating_point T>
-  static constexpr T up(T x) noexcept {
+  RANGECAST_INLINE static constexpr T up(T x) noexcept {
     const T a = x < 0 ? -x : x;
     if (!(a > tiny<T> && a < inf<T>)) [[unlikely]]
       return next_up(x);
@@ -125,11 +125,11 @@ struct none {
   /// the exact real one.
   static constexpr bool encloses = false;
   template <std::floating_point T>
-  static constexpr T down(T x) noexcept {
+  RANGECAST_INLINE static constexpr T down(T x) noexcept {
     return x;
   }
   template <std::floating_point T>
-  static constexpr T up(T x) noexcept {
+  RANGECAST_INLINE static constexpr T up(T x) noexcept {
     return x;
   }
   template <std::floating_point T>

@@ -30,3 +30,13 @@
 #else
 #define RANGECAST_NOINLINE __attribute__((noinline))
 #endif
+
+// The few-instruction operations of the number types are always inlined: a
+// call would make the caller spill every live bound to the stack and read
+// each interval back as one 16-byte load from two 8-byte stores, a store
+// forwarding stall per operation (measured: twice the time of an evaluation).
+#if defined(_MSC_VER) && !defined(__clang__)
+#define RANGECAST_INLINE __forceinline
+#else
+#define RANGECAST_INLINE inline __attribute__((always_inline))
+#endif
