@@ -39,7 +39,10 @@ target_compile_definitions(rangecast_bench_accuracy PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
 # bench/stability: where point methods and ours fail; writes docs/stability.md and its pictures.
-add_executable(rangecast_bench_stability stability.cpp)
+# One file per concern (stability/*.hpp say which); the cases are the table the stability tests
+# assert.
+add_executable(rangecast_bench_stability stability/report.cpp stability/rows.cpp
+  stability/pictures.cpp stability/roundings.cpp stability/marks.cpp)
 set_target_properties(rangecast_bench_stability PROPERTIES OUTPUT_NAME stability)
 target_include_directories(rangecast_bench_stability PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(rangecast_bench_stability PRIVATE

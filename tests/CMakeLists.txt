@@ -30,7 +30,11 @@ set(rangecast_test_files
   surfaces_test              1
   raycast_test               4
   raycast_catalog_test       6
-  stability_test             7)
+  stability_rays_test        1
+  stability_domain_test      1
+  stability_degenerate_test  1
+  stability_views_test       3
+  stability_cancellation_test 7)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)
@@ -48,6 +52,12 @@ endforeach()
 
 add_executable(rangecast_tests ${rangecast_test_sources})
 target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)
+# The stability tests assert the cases of bench/stability/cases.hpp, the table
+# the report that shows them reads too.
+set(rangecast_stability_sources ${rangecast_test_sources})
+list(FILTER rangecast_stability_sources INCLUDE REGEX "^stability_")
+set_source_files_properties(${rangecast_stability_sources} PROPERTIES
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.
