@@ -32,7 +32,11 @@ set(rangecast_test_files
   surfaces_test              1
   raycast_test               4
   raycast_catalog_test       6
-  stability_test             7)
+  stability_rays_test        1
+  stability_domain_test      1
+  stability_degenerate_test  1
+  stability_views_test       3
+  stability_cancellation_test 7)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)
@@ -53,6 +57,12 @@ target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warni
 # The tests check what the code computes, not how fast: -O2 builds them in
 # three quarters of -O3's time (the benchmarks keep -O3).
 target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O2>)
+# The stability tests assert the cases of bench/stability/cases.hpp, the table
+# the report that shows them reads too.
+set(rangecast_stability_sources ${rangecast_test_sources})
+list(FILTER rangecast_stability_sources INCLUDE REGEX "^stability_")
+set_source_files_properties(${rangecast_stability_sources} PROPERTIES
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.
