@@ -22,6 +22,34 @@ target_link_libraries(rangecast_bench_arith PRIVATE
 target_compile_definitions(rangecast_bench_arith PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
+# bench/speed: the renderer's speed, per-ray against beams, optionally beside Fidget.
+add_executable(rangecast_bench_speed speed.cpp)
+set_target_properties(rangecast_bench_speed PROPERTIES OUTPUT_NAME speed)
+target_link_libraries(rangecast_bench_speed PRIVATE
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+target_compile_definitions(rangecast_bench_speed PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
+# The same arithmetic and render benchmarks built for AVX2 + FMA (x86-64-v3),
+# where the compiler contracts a*b + c into one fused operation: arith-native
+# and speed-native, run beside arith and speed by scripts/readme-results.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=x86-64-v3 RANGECAST_HAVE_X86_64_V3)
+if(RANGECAST_HAVE_X86_64_V3)
+  add_executable(rangecast_bench_arith_native arith.cpp)
+  target_link_libraries(rangecast_bench_arith_native PRIVATE
+    rangecast::raycast rangecast_warnings benchmark::benchmark Boost::headers)
+  add_executable(rangecast_bench_speed_native speed.cpp)
+  target_link_libraries(rangecast_bench_speed_native PRIVATE
+    rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+  foreach(bench arith speed)
+    set_target_properties(rangecast_bench_${bench}_native PROPERTIES OUTPUT_NAME ${bench}-native)
+    target_compile_options(rangecast_bench_${bench}_native PRIVATE -march=x86-64-v3)
+    target_compile_definitions(rangecast_bench_${bench}_native PRIVATE
+      "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags} -march=x86-64-v3\"")
+  endforeach()
+endif()
+
 # bench/tables: the paper's Tables 2 and 3 beside ours, with computed verdicts.
 add_executable(rangecast_bench_tables tables.cpp)
 set_target_properties(rangecast_bench_tables PROPERTIES OUTPUT_NAME tables)
@@ -56,7 +84,7 @@ if(TARGET rangecast_tests)
   # Debian's python3 has matplotlib (scripts/setup); a pyenv python3 first on PATH may not.
   find_program(RANGECAST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   find_program(RANGECAST_PYTHON python3)
-  foreach(bench tables accuracy stability)
+  foreach(bench tables accuracy stability speed)
     add_test(NAME bench_${bench} COMMAND ${CMAKE_COMMAND}
       -DBENCH=$<TARGET_FILE:rangecast_bench_${bench}> -DNAME=${bench}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke/${bench} -DPYTHON=${RANGECAST_PYTHON}

@@ -46,6 +46,7 @@ const std::vector<config> configs = {
     {"RAA pure", arithmetic::raa, root_method::pure, true},
     {"RAA Brent", arithmetic::raa, root_method::hybrid_brent, true},
     {"RAA Newton", arithmetic::raa, root_method::hybrid_newton, true},
+    {"RAA beams", arithmetic::raa, root_method::pure, true, true}, // the renderer's defaults
 };
 
 constexpr double reference_tolerance = 1e-12;

@@ -87,8 +87,12 @@ template <class Surface>
 ray_segment make_ray(const Surface& h) {
   const rangecast::scene view = h.view();
   const glm::dvec3 d = glm::normalize(view.view.target - view.view.eye);
-  ray_segment s{Surface::name.data(), {view.view.eye.x, view.view.eye.y, view.view.eye.z},
-                {d.x, d.y, d.z}, 0, 0, 0};
+  ray_segment s{Surface::name.data(),
+                {view.view.eye.x, view.view.eye.y, view.view.eye.z},
+                {d.x, d.y, d.z},
+                0,
+                0,
+                0};
   const auto span = rangecast::clip(view.bounds, view.view.eye, d);
   const double a = span ? span->first : 0, b = span ? span->second : 1;
   // The first sign change on a fine grid, refined by bisection.
@@ -201,7 +205,7 @@ std::vector<variant> variants_of() {
       make_variant<Surface, rc::affine<double, 1>>("rangecast/affine1", "rangecast/outward"),
       make_variant<Surface, rc::affine<double, 16>>("rangecast/affine16", "rangecast/outward"),
       make_variant<Surface, rc::affine<double, 16, rc::rounding::none>>("rangecast/affine16-none",
-                                                                         "rangecast/none"),
+                                                                        "rangecast/none"),
   };
 }
 
@@ -270,8 +274,8 @@ void print_header() {
 }
 
 void print_summary(const summary_reporter& rep, const std::vector<variant>& variants) {
-  std::printf("\n%-36s %9s %6s  %-30s %5s   %-42s %s\n", "variant", "median ns", "cv",
-              "ratio to", "ratio", "range [lo, hi]", "width");
+  std::printf("\n%-36s %9s %6s  %-30s %5s   %-42s %s\n", "variant", "median ns", "cv", "ratio to",
+              "ratio", "range [lo, hi]", "width");
   for (const variant& v : variants) {
     if (!rep.median_ns.count(v.name)) continue; // filtered out
     const double t = rep.median_ns.at(v.name);

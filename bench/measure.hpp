@@ -11,17 +11,21 @@
 
 namespace bench {
 
-/// One column of a table or line of a chart: arithmetic, method, narrowing.
+/// One column of a table or line of a chart: arithmetic, method, narrowing,
+/// and whether a tile pass (beams) runs first; without, each ray is searched
+/// from its domain's start, as in the paper.
 struct config {
   const char* label;
   rangecast::arithmetic arith;
   rangecast::root_method method;
   bool narrowing;
+  bool beams = false;
 
   rangecast::render_options applied_to(rangecast::render_options o) const {
     o.arith = arith;
     o.method = method;
     o.narrowing = narrowing;
+    o.beams = beams;
     return o;
   }
 };

@@ -36,7 +36,8 @@ COLUMNS = ["surface", "configuration", "reference"] + NUMBERS
 # A log axis has no 0: errors of exactly 0 are drawn here, and the figure says so.
 ERROR_FLOOR = 1e-17
 
-# Colour by arithmetic (IA blues, AA browns, AA' green, RAA reds), marker by method.
+# Colour by arithmetic (IA blues, AA browns, AA' green, RAA reds), marker by
+# method; the renderer's defaults (RAA with beams) in black.
 STYLES = {
     "IA pure": ("#1f4e9c", "o"),
     "IA Brent": ("#5b9bd5", "s"),
@@ -46,6 +47,7 @@ STYLES = {
     "RAA pure": ("#c0392b", "o"),
     "RAA Brent": ("#8e44ad", "s"),
     "RAA Newton": ("#e377c2", "D"),
+    "RAA beams": ("#111111", "*"),
 }
 FALLBACK_MARKERS = "^<>phX*"
 

@@ -50,6 +50,10 @@ const std::vector<config> configs = {
     {"RAA pure", arithmetic::raa, root_method::pure, true},
     {"RAA bisection", arithmetic::raa, root_method::hybrid_bisection, true},
     {"RAA Brent", arithmetic::raa, root_method::hybrid_brent, true},
+    // Beyond the paper: a tile pass (beams) in front of each pure search.
+    {"IA beams", arithmetic::ia, root_method::pure, true, true},
+    {"AA beams", arithmetic::aa, root_method::pure, true, true},
+    {"RAA beams", arithmetic::raa, root_method::pure, true, true},
 };
 enum column {
   ia_pure,
@@ -59,7 +63,8 @@ enum column {
   aa_bisection,
   aa_brent,
   aa1_pure,
-  raa_pure = paper_columns
+  raa_pure = paper_columns,
+  ia_beams = paper_columns + 3,
 };
 
 constexpr int rows = 9; // Table 1 order, as surfaces::for_each visits them
@@ -137,13 +142,18 @@ public:
     out << "#### Table 2: time per " << size_ << "x" << size_ << " image\n\n"
         << "Each cell: ours in milliseconds, then the paper's in centiseconds (64x64, 166 MHz "
            "Pentium). ★ marks the fastest of the paper's nine columns in its row, ◊ an AA' pure "
-           "time below IA pure's, + a reduced-AA time below the ★ one. — : the paper did not "
-           "measure.\n\n";
+           "time below IA pure's, + a time of ours beyond the paper (reduced AA, beams) below "
+           "the ★ one. — : the paper did not measure.\n\n";
     table2(out);
     out << "\n#### Table 3: interval evaluations per pixel, " << size_ << "x" << size_ << "\n\n"
         << "Each cell: ours, then the paper's (its thousands per 64x64 image, times 1000 / 4096). "
            "Hybrid bisection and Brent isolate roots identically, so they share one count.\n\n";
     table3(out);
+    out << "\n#### Beams beside Table 3: evaluations per pixel, " << size_ << "x" << size_ << "\n\n"
+        << "Pure search with a tile pass in front (ours, beyond the paper): the tiles' "
+           "inclusions shared out over their pixels, plus each ray's own, against the per-ray "
+           "figure of Table 3.\n\n";
+    beams(out);
     out << "\n#### Ratios, ours (paper's), " << size_ << "x" << size_ << "\n\n";
     ratios(out);
     out << "\n#### Verdicts on the paper's findings, " << size_ << "x" << size_ << "\n\n";
@@ -206,6 +216,26 @@ private:
           }
           out << " |";
         }
+      out << '\n';
+    }
+  }
+
+  void beams(std::ostream& out) const {
+    const char* names[3] = {"IA", "AA", "RAA"};
+    const int per_ray[3] = {ia_pure, aa_pure, raa_pure};
+    out << "| surface |";
+    for (const char* n : names)
+      out << ' ' << n << " per-ray | " << n << " beams | " << n << " ratio |";
+    out << "\n|---|";
+    for (int k = 0; k < 9; ++k)
+      out << "---:|";
+    out << '\n';
+    for (int r = 0; r < int(m_.size()); ++r) {
+      const auto& e = m_[r].evals_per_px;
+      out << "| " << m_[r].title << " |";
+      for (int g = 0; g < 3; ++g)
+        out << ' ' << format("%.2f", e[per_ray[g]]) << " | " << format("%.2f", e[ia_beams + g])
+            << " | " << format("%.1fx", e[per_ray[g]] / e[ia_beams + g]) << " |";
       out << '\n';
     }
   }
@@ -471,8 +501,7 @@ int main(int argc, char** argv) {
           o.domain = box_domain ? ray_domain::box : ray_domain::far_plane;
           const frame f = render<rounding::outward>(surface, view, configs[c].applied_to(o));
           if (rep >= 0) times[c].push_back(f.totals.seconds * 1e3);
-          m.evals_per_px[c] =
-              double(f.totals.stats.inclusion_evaluations()) / double(f.totals.pixels);
+          m.evals_per_px[c] = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);
           m.points[c] = f.totals.stats.point_evaluations;
           m.hits[c] = f.totals.hits;
         }

@@ -145,6 +145,30 @@ inline oiio::ImageBuf status_image(const frame& f) {
   return buf;
 }
 
+/// Where the tile pass handed each pixel over: the level of the tile whose
+/// front the pixel's own search started from (light: the top tile, dark:
+/// the smallest), over the render in grey; black where no tile worked (the
+/// ray misses the box, or a render without beams).
+inline oiio::ImageBuf levels_image(const frame& f) {
+  const int deepest = std::max<int>(1, *std::max_element(f.beam_level.begin(), f.beam_level.end()));
+  std::vector<float> v(f.beam_level.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    v[k] = f.beam_level[k] == 0 ? 0.0f : 1.0f - float(f.beam_level[k] - 1) / float(deepest);
+  oiio::ImageBuf gray(oiio::ImageSpec(f.width, f.height, 1, oiio::TypeDesc::FLOAT));
+  gray.set_pixels(gray.roi(), oiio::TypeDesc::FLOAT, v.data());
+  oiio::ImageBuf mapped = oiio::ImageBufAlgo::color_map(gray, 0, "viridis");
+  std::vector<float> pixels(v.size() * 3);
+  mapped.get_pixels(mapped.roi(), oiio::TypeDesc::FLOAT, pixels.data());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const float shade = 0.6f + 0.4f * to_srgb(luma(f.color[k]));
+    for (int c = 0; c < 3; ++c)
+      pixels[3 * k + std::size_t(c)] = f.beam_level[k] == 0 ? 0.0f : pixels[3 * k + c] * shade;
+  }
+  oiio::ImageBuf buf(oiio::ImageSpec(f.width, f.height, 3, oiio::TypeDesc::FLOAT));
+  buf.set_pixels(buf.roi(), oiio::TypeDesc::FLOAT, pixels.data());
+  return buf;
+}
+
 inline oiio::ImageBuf depth_image(const frame& f) {
   oiio::ImageSpec spec(f.width, f.height, 1, oiio::TypeDesc::FLOAT);
   spec.channelnames = {"Z"};

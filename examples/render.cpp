@@ -43,7 +43,7 @@ struct settings {
   render_options render;
   std::string out_dir = "out";
   bool out_dir_given = false;
-  std::string output, depth, heatmap; // single-surface outputs
+  std::string output, depth, heatmap, levels; // single-surface outputs
   bool quiet = false;
 };
 
@@ -149,9 +149,16 @@ int run(int argc, char** argv) {
       "  rangecast-render -s torus -a ia -o torus.png --heatmap torus-cost.png\n"
       "  rangecast-render -s mitchell -a aa --method hybrid-brent --size 1024 -o m.exr --depth "
       "m-depth.exr\n"
-      "  rangecast-render -a aa --no-narrowing   the paper's AA' for every surface");
-  bool list = false, no_narrowing = false;
-  std::string arith = "aa", method = "pure", rounding = "outward", domain = "box";
+      "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
+      "\n"
+      "The defaults are the fastest configuration that proves its hits: reduced\n"
+      "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
+      "rays, then each pixel's search starts where its tile stopped), pure\n"
+      "bisection with the parallelogram narrowing, verification and outward\n"
+      "rounding on.");
+  bool list = false, no_narrowing = false, no_beams = false;
+  std::string arith = to_string(s.render.arith), method = "pure", rounding = "outward",
+              domain = "box";
   double tolerance = s.render.tolerance;
   app.add_flag("--list", list, "Print the surfaces and their equations, then exit");
   app.add_option("-s,--surface", s.surface, "Surface name, or all")
@@ -167,6 +174,8 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-narrowing", no_narrowing,
                "AA without the parallelogram narrowing (the paper's AA')");
+  app.add_flag("--no-beams", no_beams,
+               "No tile pass: every ray searched from its box entry, as in the paper");
   app.add_option("--size", s.size, "Image size: N or WxH")->capture_default_str();
   app.add_option("-t,--tolerance", tolerance,
                  "Root tolerance, relative to the surface's box diagonal")
@@ -184,6 +193,8 @@ int run(int argc, char** argv) {
   app.add_option("--depth", s.depth, "Depth image for one surface (float, e.g. .exr)");
   app.add_option("--heatmap", s.heatmap,
                  "Cost heatmap for one surface (inclusion evaluations per pixel)");
+  app.add_option("--levels", s.levels,
+                 "Beam picture for one surface: the tile level each pixel's search started from");
   auto* dir_option =
       app.add_option("--out-dir", s.out_dir, "Directory for --surface all")->capture_default_str();
   app.add_flag("-q,--quiet", s.quiet, "No progress, no summary lines");
@@ -211,6 +222,7 @@ int run(int argc, char** argv) {
   s.render.rounding = roundings.at(rounding);
   s.render.domain = domains.at(domain);
   s.render.narrowing = !no_narrowing;
+  s.render.beams = !no_beams;
   std::tie(s.render.width, s.render.height) = parse_size(s.size);
   check_memory(s.render.width, s.render.height);
   if (!(tolerance > 0 && tolerance < 1))
@@ -219,9 +231,10 @@ int run(int argc, char** argv) {
   s.render.tolerance = tolerance;
 
   const bool all = s.surface == "all";
-  if (all && !(s.output.empty() && s.depth.empty() && s.heatmap.empty()))
-    throw usage_error("--output, --depth and --heatmap name files for one surface; with --surface "
-                      "all use --out-dir");
+  if (all && !(s.output.empty() && s.depth.empty() && s.heatmap.empty() && s.levels.empty()))
+    throw usage_error(
+        "--output, --depth, --heatmap and --levels name files for one surface; with --surface "
+        "all use --out-dir");
   if (all) {
     if (!s.out_dir_given) fs::create_directories(s.out_dir);
     if (!fs::is_directory(s.out_dir))
@@ -233,17 +246,23 @@ int run(int argc, char** argv) {
     check_writable(s.output, "--output");
     if (!s.depth.empty()) check_writable(s.depth, "--depth");
     if (!s.heatmap.empty()) check_writable(s.heatmap, "--heatmap");
+    if (!s.levels.empty()) check_writable(s.levels, "--levels");
+    if (!s.levels.empty() && !s.render.beams)
+      throw usage_error("--levels pictures the tile pass, which --no-beams turns off");
     const auto same = [](const std::string& a, const std::string& b) {
       const auto normal = [](const std::string& p) {
         return fs::weakly_canonical(fs::absolute(p)).lexically_normal();
       };
       return !a.empty() && !b.empty() && normal(a) == normal(b);
     };
-    if (same(s.output, s.depth) || same(s.output, s.heatmap) || same(s.depth, s.heatmap))
-      throw usage_error("--output, --depth and --heatmap must name different files");
+    const std::string files[] = {s.output, s.depth, s.heatmap, s.levels};
+    for (std::size_t a = 0; a < 4; ++a)
+      for (std::size_t b = a + 1; b < 4; ++b)
+        if (same(files[a], files[b]))
+          throw usage_error("--output, --depth, --heatmap and --levels must name different files");
   }
 
-  std::vector<std::pair<std::string, oiio::ImageBuf>> tiles, cost_tiles;
+  std::vector<std::pair<std::string, oiio::ImageBuf>> tiles, cost_tiles, level_tiles;
   surfaces::for_each([&](auto surface) {
     const std::string name(surface.name);
     if (!all && name != s.surface) return;
@@ -266,6 +285,14 @@ int run(int argc, char** argv) {
       oiio::ImageBuf depth = depth_image(f);
       write_image(depth, s.depth, oiio::TypeDesc::FLOAT);
     }
+    if (o.beams && (all || !s.levels.empty())) {
+      oiio::ImageBuf levels = levels_image(f);
+      const std::string path =
+          all ? (fs::path(s.out_dir) / (name + "-levels.png")).string() : s.levels;
+      write_image(levels, path,
+                  is_float_format(path) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+      if (all) level_tiles.emplace_back(std::string(surface.title), levels);
+    }
     if (all) {
       tiles.emplace_back(std::string(surface.title),
                          is_float_format(image) ? color_image(f, false) : color);
@@ -274,14 +301,14 @@ int run(int argc, char** argv) {
 
     if (!s.quiet) {
       const auto& t = f.totals;
-      std::printf("%-18s %-3s %-9s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px  hits %6zu "
-                  "(%.1f%% verified)\n",
-                  name.c_str(), to_string(o.arith), to_string(o.method), f.width, f.height,
-                  t.seconds * 1e3, double(t.pixels) / t.seconds / 1e6,
-                  double(t.stats.inclusion_evaluations()) / double(t.pixels), t.hits,
-                  t.hits ? 100.0 * double(t.status_counts[int(pixel_status::verified)]) /
-                               double(t.hits)
-                         : 0.0);
+      std::printf(
+          "%-18s %-3s %-15s %-8s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px  hits %6zu "
+          "(%.1f%% verified)\n",
+          name.c_str(), to_string(o.arith), to_string(o.method), o.beams ? "beams" : "per-ray",
+          f.width, f.height, t.seconds * 1e3, double(t.pixels) / t.seconds / 1e6,
+          double(t.inclusion_evaluations()) / double(t.pixels), t.hits,
+          t.hits ? 100.0 * double(t.status_counts[int(pixel_status::verified)]) / double(t.hits)
+                 : 0.0);
       std::fflush(stdout);
     }
   });
@@ -291,6 +318,11 @@ int run(int argc, char** argv) {
     write_image(sheet, (fs::path(s.out_dir) / "contact-sheet.png").string(), oiio::TypeDesc::UINT8);
     write_image(costs, (fs::path(s.out_dir) / "contact-sheet-cost.png").string(),
                 oiio::TypeDesc::UINT8);
+    if (!level_tiles.empty()) {
+      oiio::ImageBuf levels = contact_sheet(level_tiles, 3);
+      write_image(levels, (fs::path(s.out_dir) / "contact-sheet-levels.png").string(),
+                  oiio::TypeDesc::UINT8);
+    }
     if (!s.quiet)
       std::printf("wrote %zu images, heatmaps and contact sheets to %s/\n", tiles.size(),
                   s.out_dir.c_str());

@@ -32,11 +32,21 @@ set(rangecast_test_files
   surfaces_test              1
   raycast_test               4
   raycast_catalog_test       6
+  raycast_beam_test          6
+  raycast_beam_random_test   4
   stability_rays_test        1
   stability_domain_test      1
   stability_degenerate_test  1
   stability_views_test       3
   stability_cancellation_test 7)
+
+# RANGECAST_TEST_SCOPE=numbers keeps the number types' tests only (the
+# native preset runs them on code built for FMA).
+set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number types' tests")
+set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
+set(rangecast_number_tests rounding_test interval_known_test interval_edge_test
+  interval_random_test affine_test dual_test io_test headers_test shared_api_interval_test
+  shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)
@@ -47,6 +57,9 @@ foreach(i RANGE 0 ${last} 2)
   math(EXPR j "${i} + 1")
   list(GET rangecast_test_files ${i} name)
   list(GET rangecast_test_files ${j} cost)
+  if(RANGECAST_TEST_SCOPE STREQUAL "numbers" AND NOT name IN_LIST rangecast_number_tests)
+    continue()
+  endif()
   list(APPEND rangecast_test_sources ${name}.cpp)
   list(APPEND rangecast_test_names ${name})
   list(APPEND rangecast_test_costs ${cost})
@@ -57,12 +70,16 @@ target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warni
 # The tests check what the code computes, not how fast: -O2 builds them in
 # three quarters of -O3's time (the benchmarks keep -O3).
 target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O2>)
-# The stability tests assert the cases of bench/stability/cases.hpp, the table
-# the report that shows them reads too.
-set(rangecast_stability_sources ${rangecast_test_sources})
-list(FILTER rangecast_stability_sources INCLUDE REGEX "^stability_")
-set_source_files_properties(${rangecast_stability_sources} PROPERTIES
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
+# Tests that share a definition with a benchmark find it in bench/: the
+# stability tests assert the cases of bench/stability/cases.hpp, which the
+# report shows; the beam tests judge frames by bench/agreement.hpp, as
+# bench/speed does.
+set(rangecast_bench_sharing_sources ${rangecast_test_sources})
+list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_)")
+if(rangecast_bench_sharing_sources)
+  set_source_files_properties(${rangecast_bench_sharing_sources} PROPERTIES
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
+endif()
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.
@@ -87,6 +104,10 @@ if(TARGET rangecast-render)
     -DOIIOTOOL=${RANGECAST_OIIOTOOL} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
   set_tests_properties(cli PROPERTIES COST 17)
+endif()
+
+if(RANGECAST_TEST_SCOPE STREQUAL "numbers")
+  return()
 endif()
 
 # The package as a user gets it: install + find_package, and add_subdirectory;

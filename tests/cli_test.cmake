@@ -90,6 +90,7 @@ expect_usage_error("unknown surface" "nope.*\\{${name_list},all\\}" -s nope --si
 expect_usage_error("unknown arithmetic" "--arithmetic.*xx.*\\{aa,ia,raa\\}" ${one} -a xx)
 expect_usage_error("unknown method" "--method.*xx.*\\{hybrid-bisection,hybrid-brent,hybrid-newton,pure\\}" ${one} -m xx)
 expect_usage_error("unknown rounding" "--rounding.*up.*\\{none,outward\\}" ${one} --rounding up)
+expect_usage_error("levels without beams" "--levels.*--no-beams" ${one} --no-beams --levels l.png)
 expect_usage_error("unknown domain" "--domain.*sky.*\\{box,far\\}" ${one} --domain sky)
 foreach(size 0 -5 abc 1048577 99999999 0x5 5x x 3.5)
   expect_usage_error("size '${size}'" "--size.*'${size}'" -s sphere --size ${size})
@@ -143,7 +144,7 @@ endif()
 fresh_work()
 file(MAKE_DIRECTORY "${WORK}/tmp")
 execute_process(COMMAND "${RENDER}" -s sphere --size 32 -o tmp/x.png --heatmap tmp/h.png
-  --depth tmp/d.exr
+  --depth tmp/d.exr --levels tmp/l.png
   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   fail("good run: exit status ${rc} (stderr: ${err})")
@@ -151,17 +152,19 @@ endif()
 if(NOT err STREQUAL "")
   fail("good run: wrote to stderr: [${err}]")
 endif()
-if(NOT out MATCHES "^sphere +aa +pure +32x32 .*hits +[1-9][0-9]*")
+# The defaults: reduced AA, pure, beams.
+if(NOT out MATCHES "^sphere +raa +pure +beams +32x32 .*hits +[1-9][0-9]*")
   fail("good run: unexpected summary: [${out}]")
 endif()
-files_in_work(left tmp tmp/x.png tmp/h.png tmp/d.exr)
+files_in_work(left tmp tmp/x.png tmp/h.png tmp/d.exr tmp/l.png)
 if(left)
-  fail("good run: files besides the three images (a .partial left?): ${left}")
+  fail("good run: files besides the four images (a .partial left?): ${left}")
 endif()
 set(expected_x "32 x +32, 3 channel, uint8 png")
 set(expected_h "32 x +32, 3 channel, uint8 png")
 set(expected_d "32 x +32, 1 channel, float openexr")
-foreach(image x.png h.png d.exr)
+set(expected_l "32 x +32, 3 channel, uint8 png")
+foreach(image x.png h.png d.exr l.png)
   string(REGEX REPLACE "\\..*" "" stem "${image}")
   if(NOT EXISTS "${WORK}/tmp/${image}")
     fail("good run: tmp/${image} not written")
@@ -184,6 +187,16 @@ foreach(image x.png h.png d.exr)
     message(STATUS "note good run: no oiiotool, tmp/${image} checked only for being non-empty")
   endif()
 endforeach()
+
+# Without beams: the per-ray search, said so in the summary.
+fresh_work()
+execute_process(COMMAND "${RENDER}" -s drop --size 12 --no-beams -a ia WORKING_DIRECTORY "${WORK}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^drop +ia +pure +per-ray +12x12 ")
+  fail("--no-beams run: exit ${rc}, stdout [${out}], stderr [${err}]")
+else()
+  message(STATUS "ok   --no-beams run")
+endif()
 
 # The default output name, in the working directory; an existing file is
 # replaced; more threads than rows (or than the system allows) are fine.

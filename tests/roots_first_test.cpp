@@ -38,6 +38,29 @@ TEMPLATE_LIST_TEST_CASE("first_root finds a simple first root, verified", "[root
     }
 }
 
+TEMPLATE_LIST_TEST_CASE("without the uniqueness proof a root is verified with one inclusion less",
+                        "[roots]", all_types) {
+  using X = TestType;
+  using T = typename X::value_type;
+  const double tol = tolerance_for<X>;
+  for (root_options o : configurations<X>(tol)) {
+    if (o.method != root_method::pure) continue; // hybrids prove uniqueness on the way
+    INFO(describe<X>(o));
+    const auto with = first_root<X>(sqrt2_f, 0, 3, o);
+    o.uniqueness = false;
+    const auto without = first_root<X>(sqrt2_f, 0, 3, o);
+    check_root<X>(without.root, std::sqrt(2.0), tol);
+    CHECK(str(without.root->status) == "verified");
+    CHECK_FALSE(without.root->unique); // not proven, so not claimed
+    CHECK(without.root->enclosure == with.root->enclosure);
+    CHECK(without.stats.g_evaluations + 1 == with.stats.g_evaluations);
+    CHECK(without.stats.f_evaluations == with.stats.f_evaluations);
+    // A near miss still costs the inclusion of f' that excludes it.
+    const auto miss = first_root<X>(near_miss_f, 0, 3, o);
+    if (miss.root) CHECK(str(miss.root->status) != "verified");
+  }
+}
+
 TEMPLATE_LIST_TEST_CASE("without verification a simple root is still found, near the tolerance",
                         "[roots]", all_types) {
   using X = TestType;

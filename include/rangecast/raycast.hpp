@@ -102,7 +102,9 @@ decltype(auto) with_arithmetic(arithmetic a, rounding_mode r, F&& f) {
 struct render_options {
   int width = 512;
   int height = 512;
-  arithmetic arith = arithmetic::aa; ///< render(h, s, o) only; render<X> uses X
+  /// render(h, s, o) only; render<X> uses X. Reduced AA: as few evaluations as
+  /// full AA on every Table 1 surface (bench/tables, Table 3), and faster.
+  arithmetic arith = arithmetic::raa;
   root_method method = root_method::pure;
   bool narrowing = true; ///< AA's parallelogram (the paper's "AA"; false gives "AA'")
   rounding_mode rounding = rounding_mode::outward; ///< render(h, s, o) only; render<X> uses X's
@@ -329,6 +331,7 @@ inline root_options search_options(const scene& s, const render_options& o) {
   ro.method = o.method;
   ro.narrowing = o.narrowing;
   ro.verify = o.verify;
+  ro.uniqueness = false; // a pixel needs its first root proven, not proven alone
   ro.max_evaluations = o.max_evaluations;
   return ro;
 }

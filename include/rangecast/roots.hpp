@@ -91,6 +91,11 @@ struct root_options {
   /// and monotonicity (which also excludes a near miss). Costs about three
   /// evaluations per root; false reproduces the paper's evaluation counts.
   bool verify = true;
+  /// With verify, also prove a verified root the only one in its enclosure
+  /// (root_estimate::unique), by one inclusion of f' where the end signs
+  /// already prove the root; false skips that inclusion there (the renderer
+  /// does: a pixel needs its first root, not that it is alone).
+  bool uniqueness = true;
   /// Give up after this many inclusion evaluations (F and G), reporting the
   /// unexplored rest as a root with status budget.
   std::size_t max_evaluations = std::size_t(1) << 16;

@@ -123,6 +123,10 @@ public:
     root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
     if (opt_.verify && bounded) {
       const int s_lo = sign_at(lo), s_hi = sign_at(hi);
+      if (s_lo * s_hi < 0 && !opt_.uniqueness) {
+        r.status = root_status::verified;
+        return r;
+      }
       const point g = f_.slope_on(lo, hi);
       ++stats_.g_evaluations;
       r.unique = excludes_zero(g);

@@ -1,0 +1,429 @@
+//! fidget-peer: renders rangecast's nine Table 1 surfaces with Fidget's voxel
+//! renderer (interval culling of a tile octree, then per-voxel evaluation) and
+//! prints one machine-readable timing line per surface.
+
+use fidget::{
+    context::{Context, Tree},
+    jit::JitShape,
+    raster::voxel::{self, EvalConfig, RenderConfig},
+    render::{CancelToken, RenderHints, ThreadPool},
+    shape::{BoundShape, Shape},
+    vm::VmShape,
+};
+use nalgebra::Matrix4;
+use std::{io::Write, path::PathBuf, process::exit, time::Instant};
+
+const FIDGET_VERSION: &str = "0.5.1"; // pinned with "=0.5.1" in Cargo.toml
+
+const USAGE: &str = "\
+usage: fidget-peer [--size N] [--threads T] [--reps R] [--warmup W]
+                   [--surface NAME|all] [--evaluator jit|vm] [--flip-z] [--pgm DIR]
+
+Renders rangecast's Table 1 surfaces with Fidget 0.5.1's 3D voxel renderer:
+an orthographic depth image of an N x N x N voxel grid laid over the
+surface's box (Fidget's [-1,1]^3 mapped onto the box by world_to_model),
+viewed along -z (from above; --flip-z views from below). A pixel's depth is
+the index + 1 of the topmost voxel with h < 0 (0: no such voxel).
+
+Per surface: the shape is built (Context/Tree) and compiled (JitShape::new or
+VmShape::new) once, before timing; then W warm-up renders and R timed
+renders, each timed as the wall clock of the render call alone. Fidget
+builds its evaluation tapes inside that call (the root tape and the
+simplified per-tile tapes, JIT-assembled with --evaluator jit), so that work
+is part of the timed render, as it is of any Fidget render.
+
+The render runs on a rayon pool of exactly T threads made for it.
+
+options:
+  --size N          voxels per axis (default 512)
+  --threads T       threads in the render's rayon pool (default 2)
+  --reps R          timed renders per surface (default 5)
+  --warmup W        untimed renders before them (default 1)
+  --surface NAME    one of the names below, or all (default all)
+  --evaluator E     jit or vm (default jit)
+  --flip-z          look from below (mirror the box in z)
+  --pgm DIR         also write DIR/<surface>-depth.pgm and -normal.ppm
+  -h, --help        this text
+
+surfaces:
+";
+
+/// One Table 1 surface: its name, its equation (as text and as a tree), its
+/// box as (lower, upper) corners.
+struct Surface {
+    name: &'static str,
+    equation: &'static str,
+    tree: fn() -> Tree,
+    lo: [f32; 3],
+    hi: [f32; 3],
+}
+
+fn x() -> Tree {
+    Tree::x()
+}
+fn y() -> Tree {
+    Tree::y()
+}
+fn z() -> Tree {
+    Tree::z()
+}
+
+// Each tree is the equation as written in Table 1 (the "+" forms expanded):
+// x^2 is square(), x^n is Tree::pow(n) (exponentiation by squaring). Fidget's
+// Context merges repeated subexpressions when the tree is imported.
+const SURFACES: &[Surface] = &[
+    Surface {
+        name: "sphere",
+        equation: "x^2 + y^2 + z^2 - 1",
+        tree: || x().square() + y().square() + z().square() - 1.0,
+        lo: [-1.05, -1.05, -1.05],
+        hi: [1.05, 1.05, 1.05],
+    },
+    Surface {
+        name: "drop",
+        equation: "4(x^2 + y^2) - (1 + z)(1 - z)^3",
+        tree: || 4.0 * (x().square() + y().square()) - (1.0 + z()) * (1.0 - z()).pow(3),
+        lo: [-0.7, -0.7, -1.05],
+        hi: [0.7, 0.7, 1.05],
+    },
+    Surface {
+        name: "drop-plus",
+        equation: "4x^2 + 4y^2 - 1 + 2z - 2z^3 + z^4",
+        tree: || {
+            4.0 * x().square() + 4.0 * y().square() - 1.0 + 2.0 * z() - 2.0 * z().pow(3)
+                + z().pow(4)
+        },
+        lo: [-0.7, -0.7, -1.05],
+        hi: [0.7, 0.7, 1.05],
+    },
+    Surface {
+        name: "torus",
+        equation: "(x^2 + y^2 + z^2 - 1 - 0.25)^2 - 4(x^2 + y^2)",
+        tree: || {
+            (x().square() + y().square() + z().square() - 1.0 - 0.25).square()
+                - 4.0 * (x().square() + y().square())
+        },
+        lo: [-2.55, -2.55, -1.55],
+        hi: [2.55, 2.55, 1.55],
+    },
+    Surface {
+        name: "double-torus",
+        equation: "(4x^2(1 - x^2) - y^2)^2 + z^2 - 0.25",
+        tree: || {
+            (4.0 * x().square() * (1.0 - x().square()) - y().square()).square() + z().square()
+                - 0.25
+        },
+        lo: [-1.1, -1.25, -0.55],
+        hi: [1.1, 1.25, 0.55],
+    },
+    Surface {
+        name: "double-torus-plus",
+        equation: "16x^4 - 32x^6 - 8x^2y^2 + 16x^8 + 8x^4y^2 + y^4 + z^2 - 0.25",
+        tree: || {
+            16.0 * x().pow(4) - 32.0 * x().pow(6) - 8.0 * x().square() * y().square()
+                + 16.0 * x().pow(8)
+                + 8.0 * x().pow(4) * y().square()
+                + y().pow(4)
+                + z().square()
+                - 0.25
+        },
+        lo: [-1.1, -1.25, -0.55],
+        hi: [1.1, 1.25, 0.55],
+    },
+    Surface {
+        name: "mitchell",
+        equation: "4(x^4 + (y^2 + z^2)^2) + 17x^2(y^2 + z^2) - 20(x^2 + y^2 + z^2) + 17",
+        tree: || {
+            4.0 * (x().pow(4) + (y().square() + z().square()).square())
+                + 17.0 * x().square() * (y().square() + z().square())
+                - 20.0 * (x().square() + y().square() + z().square())
+                + 17.0
+        },
+        lo: [-2.05, -2.05, -2.05],
+        hi: [2.05, 2.05, 2.05],
+    },
+    Surface {
+        name: "six-peak",
+        equation: "(3x^2 - y^2)^2 y^2 - (x^2 + y^2)^4 - z",
+        // Fidget draws the first voxel where h < 0, which for this height
+        // field is the air above it: -h is the same surface, solid below.
+        tree: || {
+            z() - (3.0 * x().square() - y().square()).square() * y().square()
+                + (x().square() + y().square()).pow(4)
+        },
+        lo: [-1.0, -1.0, -0.6],
+        hi: [1.0, 1.0, 0.15],
+    },
+    Surface {
+        name: "steiner",
+        equation: "x^2y^2 + y^2z^2 + z^2x^2 + xyz",
+        tree: || {
+            x().square() * y().square()
+                + y().square() * z().square()
+                + z().square() * x().square()
+                + x() * y() * z()
+        },
+        lo: [-0.8, -0.8, -0.8],
+        hi: [0.8, 0.8, 0.8],
+    },
+];
+
+#[derive(Clone, Copy, PartialEq)]
+enum Evaluator {
+    Jit,
+    Vm,
+}
+
+impl Evaluator {
+    fn name(self) -> &'static str {
+        match self {
+            Evaluator::Jit => "jit",
+            Evaluator::Vm => "vm",
+        }
+    }
+}
+
+struct Options {
+    size: u32,
+    threads: usize,
+    reps: usize,
+    warmup: usize,
+    surface: String,
+    evaluator: Evaluator,
+    flip_z: bool,
+    pgm: Option<PathBuf>,
+}
+
+fn usage_and_exit(code: i32) -> ! {
+    let mut text = USAGE.to_string();
+    for s in SURFACES {
+        text += &format!(
+            "  {:<18} {}   box [{}, {}] x [{}, {}] x [{}, {}]\n",
+            s.name, s.equation, s.lo[0], s.hi[0], s.lo[1], s.hi[1], s.lo[2], s.hi[2]
+        );
+    }
+    if code == 0 {
+        print!("{text}");
+    } else {
+        eprint!("{text}");
+    }
+    exit(code)
+}
+
+fn die(msg: &str) -> ! {
+    eprintln!("fidget-peer: {msg} (see --help)");
+    exit(2)
+}
+
+fn parse_args() -> Options {
+    let mut o = Options {
+        size: 512,
+        threads: 2,
+        reps: 5,
+        warmup: 1,
+        surface: "all".into(),
+        evaluator: Evaluator::Jit,
+        flip_z: false,
+        pgm: None,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let (key, inline) = match a.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k.to_string(), Some(v.to_string())),
+            _ => (a.clone(), None),
+        };
+        let mut value = || -> String {
+            inline
+                .clone()
+                .or_else(|| args.next())
+                .unwrap_or_else(|| die(&format!("{key} needs a value")))
+        };
+        fn num<T: std::str::FromStr>(key: &str, v: String) -> T {
+            v.parse()
+                .unwrap_or_else(|_| die(&format!("{key}: bad number {v:?}")))
+        }
+        match key.as_str() {
+            "-h" | "--help" => usage_and_exit(0),
+            "--size" => o.size = num(&key, value()),
+            "--threads" => o.threads = num(&key, value()),
+            "--reps" => o.reps = num(&key, value()),
+            "--warmup" => o.warmup = num(&key, value()),
+            "--surface" => o.surface = value(),
+            "--evaluator" => {
+                o.evaluator = match value().as_str() {
+                    "jit" => Evaluator::Jit,
+                    "vm" => Evaluator::Vm,
+                    v => die(&format!("--evaluator: {v:?} is neither jit nor vm")),
+                }
+            }
+            "--flip-z" => o.flip_z = true,
+            "--pgm" => o.pgm = Some(PathBuf::from(value())),
+            _ => die(&format!("unknown argument {a:?}")),
+        }
+    }
+    if o.size < 8 {
+        die("--size must be at least 8");
+    }
+    if o.threads < 1 {
+        die("--threads must be at least 1");
+    }
+    if o.reps < 1 {
+        die("--reps must be at least 1");
+    }
+    if o.surface != "all" && !SURFACES.iter().any(|s| s.name == o.surface) {
+        die(&format!("no surface named {:?}", o.surface));
+    }
+    o
+}
+
+/// world_to_model: Fidget's world cube [-1,1]^3 onto the surface's box,
+/// model = center + half * world per axis (z mirrored with --flip-z, so the
+/// camera, which looks along -z in world space, looks up from below).
+fn box_transform(s: &Surface, flip_z: bool) -> Matrix4<f32> {
+    let c = |i: usize| 0.5 * (s.lo[i] + s.hi[i]);
+    let h = |i: usize| 0.5 * (s.hi[i] - s.lo[i]);
+    let hz = if flip_z { -h(2) } else { h(2) };
+    #[rustfmt::skip]
+    let m = Matrix4::new(
+        h(0), 0.0,  0.0, c(0),
+        0.0,  h(1), 0.0, c(1),
+        0.0,  0.0,  hz,  c(2),
+        0.0,  0.0,  0.0, 1.0,
+    );
+    m
+}
+
+struct Stats {
+    times_ms: Vec<f64>,
+    image: voxel::Image,
+}
+
+fn run_renders<F: fidget::eval::Function + RenderHints>(
+    shape: Shape<F>,
+    cfg: &RenderConfig,
+    pool: &ThreadPool,
+    warmup: usize,
+    reps: usize,
+) -> Stats {
+    let bound: BoundShape<F, f32> =
+        BoundShape::try_from(shape).expect("the surfaces have no variables");
+    let eval = EvalConfig {
+        tile_sizes: None, // Fidget's defaults for the evaluator (RenderHints::tile_sizes_3d)
+        threads: Some(pool),
+        cancel: CancelToken::new(),
+    };
+    let render = || voxel::render(bound.clone(), cfg, &eval).expect("never cancelled");
+    let mut image = None;
+    for _ in 0..warmup {
+        image = Some(std::hint::black_box(render()));
+    }
+    let mut times_ms = Vec::with_capacity(reps);
+    for _ in 0..reps {
+        let t0 = Instant::now();
+        let img = std::hint::black_box(render());
+        times_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        image = Some(img);
+    }
+    Stats {
+        times_ms,
+        image: image.unwrap(),
+    }
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(|a, b| a.total_cmp(b));
+    let n = s.len();
+    if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        0.5 * (s[n / 2 - 1] + s[n / 2])
+    }
+}
+
+fn write_images(dir: &PathBuf, name: &str, image: &voxel::Image, size: u32) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let (w, h) = (image.width(), image.height());
+    let mut depth = Vec::with_capacity(w * h);
+    let mut normal = Vec::with_capacity(3 * w * h);
+    for p in image.iter() {
+        depth.push(((p.depth as u64 * 255) / size as u64) as u8);
+        normal.extend_from_slice(&if p.depth == 0 { [0; 3] } else { p.to_color() });
+    }
+    let mut f = std::fs::File::create(dir.join(format!("{name}-depth.pgm")))?;
+    write!(f, "P5\n{w} {h}\n255\n")?;
+    f.write_all(&depth)?;
+    let mut f = std::fs::File::create(dir.join(format!("{name}-normal.ppm")))?;
+    write!(f, "P6\n{w} {h}\n255\n")?;
+    f.write_all(&normal)
+}
+
+fn main() {
+    let o = parse_args();
+    let pool = ThreadPool::Custom(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(o.threads)
+            .thread_name(|i| format!("fidget-peer-{i}"))
+            .build()
+            .unwrap_or_else(|e| die(&format!("cannot make a pool of {} threads: {e}", o.threads))),
+    );
+    assert_eq!(pool.thread_count(), o.threads);
+
+    println!(
+        "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}^3 voxels, orthographic depth of a voxel grid{}; {}; warmup {} reps {}",
+        o.evaluator.name(),
+        o.threads,
+        o.size,
+        if o.flip_z { " (viewed from below)" } else { "" },
+        env!("FIDGET_PEER_RUSTC"),
+        o.warmup,
+        o.reps,
+    );
+
+    for s in SURFACES
+        .iter()
+        .filter(|s| o.surface == "all" || o.surface == s.name)
+    {
+        // Build and compile once per surface, outside the timing.
+        let mut ctx = Context::new();
+        let root = ctx.import(&(s.tree)());
+        let cfg = RenderConfig {
+            image_size: o.size.into(),
+            world_to_model: box_transform(s, o.flip_z),
+        };
+        let stats = match o.evaluator {
+            Evaluator::Jit => {
+                let shape = JitShape::new(&ctx, root).expect("valid tree");
+                run_renders(shape, &cfg, &pool, o.warmup, o.reps)
+            }
+            Evaluator::Vm => {
+                let shape = VmShape::new(&ctx, root).expect("valid tree");
+                run_renders(shape, &cfg, &pool, o.warmup, o.reps)
+            }
+        };
+        let pixels = stats.image.len();
+        let hits = stats.image.iter().filter(|p| p.depth != 0).count();
+        let saturated = stats.image.iter().filter(|p| p.depth >= o.size).count();
+        let t = &stats.times_ms;
+        let min = t.iter().cloned().fold(f64::INFINITY, f64::min);
+        let max = t.iter().cloned().fold(0.0, f64::max);
+        println!(
+            "fidget {} {} size {} threads {} median_ms {:.2} min_ms {:.2} max_ms {:.2} hits {} pixels {} saturated {}",
+            o.evaluator.name(),
+            s.name,
+            o.size,
+            o.threads,
+            median(t),
+            min,
+            max,
+            hits,
+            pixels,
+            saturated,
+        );
+        if let Some(dir) = &o.pgm {
+            if let Err(e) = write_images(dir, s.name, &stats.image, o.size) {
+                die(&format!("cannot write images to {}: {e}", dir.display()));
+            }
+        }
+    }
+}
