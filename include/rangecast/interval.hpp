@@ -72,18 +72,24 @@ public:
   // ---- arithmetic: each computed bound goes through Rounding ----
 
   friend constexpr interval operator+(const interval& x) noexcept { return x; }
-  friend RANGECAST_INLINE constexpr interval operator-(const interval& x) noexcept { return {-x.hi_, -x.lo_, raw}; }
+  friend RANGECAST_INLINE constexpr interval operator-(const interval& x) noexcept {
+    return {-x.hi_, -x.lo_, raw};
+  }
 
-  friend RANGECAST_INLINE constexpr interval operator+(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator+(const interval& x,
+                                                       const interval& y) noexcept {
     return checked(Rounding::down(x.lo_ + y.lo_), Rounding::up(x.hi_ + y.hi_));
   }
-  friend RANGECAST_INLINE constexpr interval operator-(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator-(const interval& x,
+                                                       const interval& y) noexcept {
     return checked(Rounding::down(x.lo_ - y.hi_), Rounding::up(x.hi_ - y.lo_));
   }
   friend RANGECAST_INLINE constexpr interval operator+(const interval& x, T c) noexcept {
     return checked(Rounding::down(x.lo_ + c), Rounding::up(x.hi_ + c));
   }
-  friend RANGECAST_INLINE constexpr interval operator+(T c, const interval& x) noexcept { return x + c; }
+  friend RANGECAST_INLINE constexpr interval operator+(T c, const interval& x) noexcept {
+    return x + c;
+  }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x, T c) noexcept {
     return checked(Rounding::down(x.lo_ - c), Rounding::up(x.hi_ - c));
   }
@@ -97,7 +103,8 @@ public:
   /// 0 * inf counts as 0 there; but entire times anything, zero included,
   /// stays entire. A NaN product (0 * inf) or an empty factor, both shown
   /// by bounds out of order, takes the careful path.
-  friend RANGECAST_INLINE constexpr interval operator*(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator*(const interval& x,
+                                                       const interval& y) noexcept {
     const T a = x.lo_, b = x.hi_, c = y.lo_, d = y.hi_;
     T lo, hi;
     if (a >= 0) {
@@ -132,7 +139,9 @@ public:
     if (c < 0 && c > -inf) return checked(Rounding::down(x.hi_ * c), Rounding::up(x.lo_ * c));
     return multiply_slow(x, c);
   }
-  friend RANGECAST_INLINE constexpr interval operator*(T c, const interval& x) noexcept { return x * c; }
+  friend RANGECAST_INLINE constexpr interval operator*(T c, const interval& x) noexcept {
+    return x * c;
+  }
 
   /// Division by an interval that contains 0 gives entire(): the quotient is
   /// unbounded or undefined there, and entire is the one answer that can
@@ -349,7 +358,9 @@ private:
   }
 
   /// A lower bound of a non-negative result, never below zero.
-  RANGECAST_INLINE static constexpr T nonnegative_down(T v) noexcept { return std::max(T(0), Rounding::down(v)); }
+  RANGECAST_INLINE static constexpr T nonnegative_down(T v) noexcept {
+    return std::max(T(0), Rounding::down(v));
+  }
 
   /// v^m for v >= 0, rounded down (up) at every step: the bound of a product
   /// of non-negative factors is the product of their bounds.

@@ -481,9 +481,11 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
                   rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
               r.dir = plane.direction(i, j);
               if (!ray_domain_of(s, o, far, r.dir, r.t0, r.t1)) continue;
-              const interval<double> d[3] = {interval<double>(r.dir.x), interval<double>(r.dir.y),
-                                             interval<double>(r.dir.z)};
-              r.forward = d[0] * plane.forward.x + d[1] * plane.forward.y + d[2] * plane.forward.z;
+              // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
+              const glm::dvec3 p = r.dir * plane.forward;
+              const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
+                                                    (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+              r.forward = interval<double>(q - e, q + e);
             }
           beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
                                vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,

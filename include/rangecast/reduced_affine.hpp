@@ -118,14 +118,15 @@ public:
   }
 
   friend RANGECAST_INLINE constexpr reduced_affine operator+(const reduced_affine& x,
-                                            const reduced_affine& y) noexcept {
+                                                             const reduced_affine& y) noexcept {
     return sum<false>(x, y);
   }
   friend RANGECAST_INLINE constexpr reduced_affine operator-(const reduced_affine& x,
-                                            const reduced_affine& y) noexcept {
+                                                             const reduced_affine& y) noexcept {
     return sum<true>(x, y);
   }
-  friend RANGECAST_INLINE constexpr reduced_affine operator+(const reduced_affine& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator+(const reduced_affine& x,
+                                                             T c) noexcept {
     reduced_affine z = x;
     z.x0_ = x.x0_ + c;
     if constexpr (Rounding::encloses) z.d_ = bound<3>(x.d_ + eps * std::abs(z.x0_));
@@ -138,10 +139,12 @@ public:
   friend constexpr reduced_affine operator-(T c, const reduced_affine& x) noexcept {
     return (-x) + c;
   }
-  friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x,
+                                                             T c) noexcept {
     return scale<false>(x, c);
   }
-  friend RANGECAST_INLINE constexpr reduced_affine operator*(T c, const reduced_affine& x) noexcept {
+  friend RANGECAST_INLINE constexpr reduced_affine operator*(T c,
+                                                             const reduced_affine& x) noexcept {
     return scale<false>(x, c);
   }
   friend constexpr reduced_affine operator/(const reduced_affine& x, T c) noexcept {
@@ -161,7 +164,7 @@ public:
   /// [0, 1], so sum x_k y_k e_k^2 = sum x_k y_k / 2 +- sum |x_k y_k| / 2, and
   /// the other cross terms are bounded by rx*ry - sum |x_k y_k|.
   friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x,
-                                            const reduced_affine& y) noexcept {
+                                                             const reduced_affine& y) noexcept {
     reduced_affine z;
     const T x0 = x.x0_, y0 = y.x0_;
     T shared = 0, shared_abs = 0, rounded = 0, abs_z = 0;
@@ -358,7 +361,8 @@ private:
 
   /// x + y or x - y: only the sums round (by u|z_k| each).
   template <bool Subtract>
-  RANGECAST_INLINE static constexpr reduced_affine sum(const reduced_affine& x, const reduced_affine& y) noexcept {
+  RANGECAST_INLINE static constexpr reduced_affine sum(const reduced_affine& x,
+                                                       const reduced_affine& y) noexcept {
     reduced_affine z;
     T abs_z = 0;
     for (std::size_t k = 0; k < K; ++k) {

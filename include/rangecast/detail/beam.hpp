@@ -219,7 +219,10 @@ private:
     } else {
       using I = typename B::interval_type;
       const auto es = input_symbol<B>(0), eu = input_symbol<B>(1), ev = input_symbol<B>(2);
-      const B bs(mid(s), rad(s), es), bu(mid(u), rad(u), eu), bv(mid(v), rad(v), ev);
+      const auto [sc, sr] = center_radius(s0, s1);
+      const auto [uc, ur] = center_radius(u.lower(), u.upper());
+      const auto [vc, vr] = center_radius(v.lower(), v.upper());
+      const B bs(sc, sr, es), bu(uc, ur, eu), bv(vc, vr, ev);
       B p[3];
       for (int a = 0; a < 3; ++a)
         p[a] = eye_[a] + bs * (f_[a] + bu * r_[a] + bv * up_[a] + B(I(-slack, slack)));

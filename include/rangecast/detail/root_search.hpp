@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 // Included by roots.hpp after the types this needs.
@@ -337,26 +338,40 @@ auto input_symbol(std::size_t k) {
   }
 }
 
-/// The paper's Section 5: with t = t0 + t1 e on [lo, hi] (t0, t1 the
-/// outward mid and radius of [lo, hi]) and f = f0 + f1 e + (rest of radius
-/// R), a zero needs |f0 + f1 e| <= R, so e lies in [(-R - f0)/f1, (R - f0)/f1].
-/// Narrows [lo, hi] to that parallelogram; false: no root in it. Computed in
-/// outward rounding whatever X rounds with, so narrowing never loses a root.
+/// The centre and radius of [lo, hi] (finite, lo <= hi) as an affine form's
+/// t0 + t1 e needs them: t0 the midpoint, t1 rounded up so that the form
+/// covers [lo, hi].
+template <std::floating_point T>
+RANGECAST_INLINE std::pair<T, T> center_radius(T lo, T hi) noexcept {
+  const T m = std::midpoint(lo, hi);
+  return {m, lo == hi ? T(0) : rounding::outward::up(std::max(hi - m, m - lo))};
+}
+
+/// The paper's Section 5: with t = t0 + t1 e on [lo, hi] (t0, t1 from
+/// center_radius) and f = f0 + f1 e + (rest of radius R), a zero needs
+/// |f0 + f1 e| <= R, so e lies in [(-R - f0)/f1, (R - f0)/f1]. Narrows
+/// [lo, hi] to that parallelogram; false: no root in it. Every step rounds
+/// outward whatever X rounds with, so narrowing never loses a root.
 template <affine_form X>
 bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
             typename X::value_type& hi) {
   using T = typename X::value_type;
-  using safe = interval<T, rounding::outward>;
+  using out = rounding::outward;
   constexpr T inf = std::numeric_limits<T>::infinity();
   const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
   if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf) || f1 == 0) return true;
-  const safe e = intersect((safe(-r, r) - f0) / f1, safe(T(-1), T(1)));
-  if (e.is_empty()) return false;
-  const safe t(lo, hi);
-  const safe narrowed = intersect(mid(t) + (lo == hi ? T(0) : rad(t)) * e, t);
-  if (narrowed.is_empty()) return false;
-  lo = narrowed.lower();
-  hi = narrowed.upper();
+  const T a = out::down(-r - f0), b = out::up(r - f0);
+  T e_lo = f1 > 0 ? out::down(a / f1) : out::down(b / f1);
+  T e_hi = f1 > 0 ? out::up(b / f1) : out::up(a / f1);
+  e_lo = std::max(e_lo, T(-1));
+  e_hi = std::min(e_hi, T(1));
+  if (!(e_lo <= e_hi)) return false;
+  const auto [m, radius] = center_radius(lo, hi);
+  const T n_lo = std::max(lo, out::down(m + out::down(radius * e_lo)));
+  const T n_hi = std::min(hi, out::up(m + out::up(radius * e_hi)));
+  if (!(n_lo <= n_hi)) return false;
+  lo = n_lo;
+  hi = n_hi;
   return true;
 }
 
@@ -451,8 +466,8 @@ private:
   template <class Symbol>
   X variable(T lo, T hi, Symbol s) const {
     if constexpr (affine_form<X>) {
-      const safe t(lo, hi);
-      return X(mid(t), lo == hi ? T(0) : rad(t), s);
+      const auto [m, r] = center_radius(lo, hi);
+      return X(m, r, s);
     } else {
       return X(lo, hi);
     }
