@@ -154,7 +154,7 @@ public:
     return checked(Rounding::down(x.hi_ >= 0 ? x.hi_ / y.hi_ : x.hi_ / y.lo_),
                    Rounding::up(x.lo_ >= 0 ? x.lo_ / y.lo_ : x.lo_ / y.hi_));
   }
-  friend constexpr interval operator/(const interval& x, T c) noexcept {
+  friend RANGECAST_INLINE constexpr interval operator/(const interval& x, T c) noexcept {
     if (!(c > 0 || c < 0)) return entire(); // 0 or NaN
     const T p = x.lo_ / c, q = x.hi_ / c;
     return checked(Rounding::down(std::min(p, q)), Rounding::up(std::max(p, q)));
@@ -285,17 +285,18 @@ public:
 
   // ---- set operations ----
 
-  friend constexpr bool contains(const interval& x, T v) noexcept {
+  friend RANGECAST_INLINE constexpr bool contains(const interval& x, T v) noexcept {
     return x.lo_ <= v && v <= x.hi_;
   }
   /// y is a subset of x (the empty set is a subset of everything).
   friend constexpr bool contains(const interval& x, const interval& y) noexcept {
     return y.is_empty() || (x.lo_ <= y.lo_ && y.hi_ <= x.hi_);
   }
-  friend constexpr interval hull(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval hull(const interval& x, const interval& y) noexcept {
     return {std::min(x.lo_, y.lo_), std::max(x.hi_, y.hi_), raw};
   }
-  friend constexpr interval intersect(const interval& x, const interval& y) noexcept {
+  friend RANGECAST_INLINE constexpr interval intersect(const interval& x,
+                                                       const interval& y) noexcept {
     const T lo = std::max(x.lo_, y.lo_), hi = std::min(x.hi_, y.hi_);
     return lo <= hi ? interval(lo, hi, raw) : empty();
   }

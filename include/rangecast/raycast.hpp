@@ -486,6 +486,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
               const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
                                                     (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
               r.forward = interval<double>(q - e, q + e);
+              r.s0 = (interval<double>(r.t0) * r.forward).lower();
+              r.s1 = (interval<double>(r.t1) * r.forward).upper();
             }
           beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
                                vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,

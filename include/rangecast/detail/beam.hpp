@@ -16,11 +16,13 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <tuple>
 
 #include <glm/glm.hpp>
 
@@ -61,6 +63,7 @@ struct beam_ray {
   glm::dvec3 dir{0.0};           ///< the unit direction, as the per-ray search uses it
   double t0 = 0, t1 = -1;        ///< its search domain; t0 > t1: none (it misses the box)
   interval<double> forward{1.0}; ///< dir . F, enclosed: depth s = t (dir . F)
+  double s0 = 0, s1 = -1;        ///< the depths of t0 and t1, rounded outward
   double front = 0;              ///< every depth s below this is proven empty
   double reach = 0;              ///< the end of the last chunk not proven empty
   double shared = 0;             ///< tile evaluations shared out to this pixel
@@ -78,14 +81,19 @@ struct beam_ray {
 };
 
 /// How a tile's front advances and when tiles stop splitting, chosen by
-/// measurement on the Table 1 surfaces (bench/beams; see raycast.hpp).
+/// measurement on the Table 1 surfaces (instructions per frame under
+/// callgrind at 256x256, reduced AA): 16 x 16 tiles split down to 4 x 4
+/// cost a fifth of the tile inclusions of 2 x 2 and, with each pixel's own
+/// narrowing of the last chunk (narrow_pixel), lose nothing in the pixels'
+/// searches; 8 x 8 leaves Mitchell's silhouette twice as dear; stalling at
+/// twice the tile's width beat once (Torus, Sphere) and thrice (Steiner).
 struct beam_settings {
   int top = 16;     ///< the side of the tiles the image is cut into
-  int smallest = 2; ///< tiles at most this wide stop splitting and hand over
+  int smallest = 4; ///< tiles at most this wide stop splitting and hand over
   /// A tile stalls (and splits) when its depth step falls below this many
   /// times its width across the rays: the inclusion is then dominated by
   /// the width, and only a narrower tile can do better.
-  double stall = 0.5;
+  double stall = 2.0;
   std::size_t budget = 48; ///< inclusions per tile at most, before it hands over
 };
 
@@ -116,13 +124,23 @@ public:
 private:
   enum class chunk { empty, maybe };
 
+  /// The affine form of the last chunk a tile could not exclude, and what
+  /// its symbols stand for: s = sc + sr e_s, u = uc + ur e_u, v = vc + vr e_v.
+  using symbol = decltype(input_symbol<B>(0));
+  struct chunk_form {
+    B f{};
+    std::array<symbol, 3> symbols{}; ///< e_s, e_u, e_v
+    double s0 = 0, s1 = 0, sc = 0, sr = 0, uc = 0, ur = 0, vc = 0, vr = 0;
+    bool valid = false;
+  };
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
   beam_ray& ray(int i, int j) const {
     return rays_[std::size_t(j - top_.j0) * std::size_t(top_.width()) + std::size_t(i - top_.i0)];
   }
 
   /// The depths the tile's rays search, [s_a, s_b]; false if none does.
   bool depth_range(const pixel_tile& t, double& s_a, double& s_b, int& active) const {
-    using safe = interval<double>;
     s_a = std::numeric_limits<double>::infinity();
     s_b = -s_a;
     active = 0;
@@ -131,8 +149,8 @@ private:
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
         ++active;
-        s_a = std::min(s_a, (safe(r.t0) * r.forward).lower());
-        s_b = std::max(s_b, (safe(r.t1) * r.forward).upper());
+        s_a = std::min(s_a, r.s0);
+        s_b = std::max(s_b, r.s1);
       }
     return active > 0;
   }
@@ -146,8 +164,11 @@ private:
     if (!depth_range(t, s_a, s_b, active)) return;
     const std::size_t before = evaluations_;
     double reach = s_b;
+    last_.valid = false;
     const double s = advance(t, std::max(front, s_a), s_b, reach, step);
     const double share = double(evaluations_ - before) / active;
+    const bool done = s >= s_b;
+    const bool smallest = t.width() <= settings_.smallest && t.height() <= settings_.smallest;
     for (int j = t.j0; j < t.j1; ++j)
       for (int i = t.i0; i < t.i1; ++i) {
         beam_ray& r = ray(i, j);
@@ -155,8 +176,10 @@ private:
         r.front = s;
         r.reach = reach;
         r.level = std::uint8_t(level);
+        if constexpr (!interval_number<B>)
+          if (smallest && !done && last_.valid && r.active()) narrow_pixel(r, i, j);
       }
-    if (s >= s_b || (t.width() <= settings_.smallest && t.height() <= settings_.smallest)) return;
+    if (done || smallest) return;
     const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
     for (const pixel_tile q : {pixel_tile{t.i0, t.j0, im, jm}, pixel_tile{im, t.j0, t.i1, jm},
                                pixel_tile{t.i0, jm, im, t.j1}, pixel_tile{im, jm, t.i1, t.j1}})
@@ -177,12 +200,13 @@ private:
     };
     if (step < 0) step = std::max(4 * stall_step(s), (s_end - s) / 4);
     step = std::max(step, 2 * stall_step(s));
+    const tile_rays rays = rays_of(t);
     for (std::size_t n = 0; s < s_end && n < settings_.budget; ++n) {
       if (step < stall_step(s)) break;
       double lo = s;
       const double hi = std::min(s + step, s_end);
       ++evaluations_;
-      if (test(t, lo, hi) == chunk::empty) {
+      if (test(rays, lo, hi) == chunk::empty) {
         s = hi;
         step *= 2;
         continue;
@@ -196,21 +220,111 @@ private:
     return std::min(s, s_end);
   }
 
-  /// Whether the chunk of t over depths [s0, s1] is proven empty; with AA
-  /// narrowing, s0 rises to where the parallelogram starts.
-  chunk test(const pixel_tile& t, double& s0, double s1) const {
+  /// A pixel's own part of the last chunk its tile could not exclude: with
+  /// e_u and e_v fixed at its ray, |f0 + fs e_s + fu e_u + fv e_v| <= R (the
+  /// other symbols' radius) bounds e_s for that ray alone, as the paper's
+  /// parallelogram does for one ray: its front moves to where that starts,
+  /// its reach to where it ends (past the chunk if it holds no root there).
+  void narrow_pixel(beam_ray& r, int i, int j) const {
+    using out = rounding::outward;
+    const chunk_form& c = last_;
+    const double fs = c.f.coefficient(c.symbols[0]), fu = c.f.coefficient(c.symbols[1]),
+                 fv = c.f.coefficient(c.symbols[2]);
+    if (!(fs != 0 && std::abs(fs) < inf && std::abs(fu) < inf && std::abs(fv) < inf)) return;
+    // The ray's e_u and e_v, and g = f0 + fu e_u + fv e_v, as [lo, hi].
+    const auto position = [](double x, double centre, double radius, double& lo, double& hi) {
+      if (radius == 0) {
+        lo = hi = 0;
+        return;
+      }
+      lo = std::max(-1.0, out::down(out::down(x - centre) / radius));
+      hi = std::min(1.0, out::up(out::up(x - centre) / radius));
+    };
+    const auto scaled = [](double k, double lo, double hi, double& a, double& b) {
+      a = k >= 0 ? out::down(k * lo) : out::down(k * hi);
+      b = k >= 0 ? out::up(k * hi) : out::up(k * lo);
+    };
+    double eu_lo, eu_hi, ev_lo, ev_hi, ua, ub, va, vb;
+    position(u_[i], c.uc, c.ur, eu_lo, eu_hi);
+    position(v_[j], c.vc, c.vr, ev_lo, ev_hi);
+    scaled(fu, eu_lo, eu_hi, ua, ub);
+    scaled(fv, ev_lo, ev_hi, va, vb);
+    const double f0 = c.f.center(), rest = rest_radius(c);
+    // |g + fs e_s| <= rest: e_s in [(-rest - g_hi) / fs, (rest - g_lo) / fs] (fs > 0).
+    const double g_lo = out::down(out::down(f0 + ua) + va), g_hi = out::up(out::up(f0 + ub) + vb);
+    const double a = out::down(-rest - g_hi), b = out::up(rest - g_lo);
+    const double e_lo = std::max(-1.0, fs > 0 ? out::down(a / fs) : out::down(b / fs));
+    const double e_hi = std::min(1.0, fs > 0 ? out::up(b / fs) : out::up(a / fs));
+    double lo = c.s1, hi = c.s1; // no root of this ray in the chunk: past it
+    if (e_lo <= e_hi) {
+      lo = std::max(c.s0, out::down(c.sc + out::down(c.sr * e_lo)));
+      hi = std::min(c.s1, out::up(c.sc + out::up(c.sr * e_hi)));
+    }
+    if (hi < r.front) return; // what is left of the chunk is proven empty already
+    r.front = std::max(r.front, lo);
+    r.reach = std::max(r.front, hi);
+  }
+
+  /// Sum |x_i| + d over the symbols other than the chunk's three, rounded up.
+  static double rest_radius(const chunk_form& c) {
+    double r = c.f.error();
+    std::size_t n = 0;
+    if constexpr (affine_number<B>) {
+      for (std::size_t k = 0; k < c.f.size(); ++k, ++n) {
+        const auto [s, x] = c.f.term(k);
+        if (s != c.symbols[0] && s != c.symbols[1] && s != c.symbols[2]) r += std::abs(x);
+      }
+    } else if constexpr (reduced_affine_number<B>) {
+      for (std::size_t k = 3; k < B::symbols; ++k, ++n)
+        r += std::abs(c.f.coefficient(k));
+    }
+    return rounding::outward::up(r * (1 + double(n + 2) * std::numeric_limits<double>::epsilon()));
+  }
+
+  /// What every chunk of one tile shares: the directions of its rays,
+  /// D = F + u R + v U over the tile's u and v (plus the slack of the
+  /// pixels' rounded directions), in B, and for AA the symbols of s, u, v.
+  struct tile_rays {
+    B d[3];
+    interval<double> u, v;
+    double slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
+    symbol es{}, eu{}, ev{};
+  };
+
+  tile_rays rays_of(const pixel_tile& t) const {
     using safe = interval<double>;
-    const safe s(s0, s1), u(u_[t.i0], u_[t.i1 - 1]), v(v_[t.j1 - 1], v_[t.j0]);
+    tile_rays r;
+    r.u = safe(u_[t.i0], u_[t.i1 - 1]);
+    r.v = safe(v_[t.j1 - 1], v_[t.j0]);
     // The pixels' unit directions, divided by their forward parts, lie within
     // a few ulps of F + u R + v U: rounding in forming and normalizing them.
-    const double slack = 64 * std::numeric_limits<double>::epsilon() *
-                         (1 + std::max(std::abs(u.lower()), std::abs(u.upper())) +
-                          std::max(std::abs(v.lower()), std::abs(v.upper())));
+    r.slack = 64 * std::numeric_limits<double>::epsilon() *
+              (1 + std::max(std::abs(r.u.lower()), std::abs(r.u.upper())) +
+               std::max(std::abs(r.v.lower()), std::abs(r.v.upper())));
     if constexpr (interval_number<B>) {
-      const B bs(s0, s1), bu(u.lower(), u.upper()), bv(v.lower(), v.upper()), margin(-slack, slack);
+      const B bu(r.u.lower(), r.u.upper()), bv(r.v.lower(), r.v.upper()), margin(-r.slack, r.slack);
+      for (int a = 0; a < 3; ++a)
+        r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + margin;
+    } else {
+      using I = typename B::interval_type;
+      r.es = input_symbol<B>(0), r.eu = input_symbol<B>(1), r.ev = input_symbol<B>(2);
+      std::tie(r.uc, r.ur) = center_radius(r.u.lower(), r.u.upper());
+      std::tie(r.vc, r.vr) = center_radius(r.v.lower(), r.v.upper());
+      const B bu(r.uc, r.ur, r.eu), bv(r.vc, r.vr, r.ev);
+      for (int a = 0; a < 3; ++a)
+        r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + B(I(-r.slack, r.slack));
+    }
+    return r;
+  }
+
+  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty;
+  /// with AA narrowing, s0 rises to where the parallelogram starts.
+  chunk test(const tile_rays& r, double& s0, double s1) {
+    if constexpr (interval_number<B>) {
+      const B bs(s0, s1);
       B p[3];
       for (int a = 0; a < 3; ++a) {
-        p[a] = eye_[a] + bs * (f_[a] + bu * r_[a] + bv * up_[a] + margin);
+        p[a] = eye_[a] + bs * r.d[a];
         // The rays search inside the box only: the chunk outside it is not theirs.
         if (clip_) p[a] = intersect(p[a], B(clip_->lo[a], clip_->hi[a]));
         if (p[a].is_empty()) return chunk::empty;
@@ -218,29 +332,27 @@ private:
       return contains(h_(p[0], p[1], p[2]), 0.0) ? chunk::maybe : chunk::empty;
     } else {
       using I = typename B::interval_type;
-      const auto es = input_symbol<B>(0), eu = input_symbol<B>(1), ev = input_symbol<B>(2);
       const auto [sc, sr] = center_radius(s0, s1);
-      const auto [uc, ur] = center_radius(u.lower(), u.upper());
-      const auto [vc, vr] = center_radius(v.lower(), v.upper());
-      const B bs(sc, sr, es), bu(uc, ur, eu), bv(vc, vr, ev);
-      B p[3];
-      for (int a = 0; a < 3; ++a)
-        p[a] = eye_[a] + bs * (f_[a] + bu * r_[a] + bv * up_[a] + B(I(-slack, slack)));
-      const B f = h_(p[0], p[1], p[2]);
+      const B bs(sc, sr, r.es);
+      const B f = h_(eye_[0] + bs * r.d[0], eye_[1] + bs * r.d[1], eye_[2] + bs * r.d[2]);
       const I range = to_interval(f);
+      last_.valid = false;
       if (!contains(range, 0.0)) return chunk::empty;
       if (!range.is_bounded()) {
         // AA turns an overflow anywhere into "entire": IA gets a second say.
         using P = interval<double, typename B::rounding_type>;
         P q[3];
         for (int a = 0; a < 3; ++a)
-          q[a] = eye_[a] + P(s0, s1) * (f_[a] + P(u.lower(), u.upper()) * r_[a] +
-                                        P(v.lower(), v.upper()) * up_[a] + P(-slack, slack));
+          q[a] =
+              eye_[a] + P(s0, s1) * (f_[a] + P(r.u.lower(), r.u.upper()) * r_[a] +
+                                     P(r.v.lower(), r.v.upper()) * up_[a] + P(-r.slack, r.slack));
         return contains(h_(q[0], q[1], q[2]), 0.0) ? chunk::maybe : chunk::empty;
       }
       if (narrowing_) {
         double lo = s0, hi = s1;
-        if (!narrow(f, es, lo, hi)) return chunk::empty;
+        if (!narrow(f, r.es, lo, hi)) return chunk::empty;
+        // The whole chunk's form, for the pixels' own narrowing.
+        last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true};
         s0 = lo;
       }
       return chunk::maybe;
@@ -257,6 +369,7 @@ private:
   pixel_tile top_{};
   std::span<beam_ray> rays_;
   std::size_t evaluations_ = 0;
+  chunk_form last_;
 };
 
 } // namespace rangecast::detail

@@ -115,6 +115,17 @@ public:
     return v.lower() > 0 ? 1 : (v.upper() < 0 ? -1 : 0);
   }
 
+  /// A root proven in [lo, hi] by other means (an affine form's signs): made
+  /// unique, if asked, by one inclusion of f' that excludes 0.
+  root_estimate<T> proven(T lo, T hi) {
+    root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), root_status::verified};
+    if (opt_.uniqueness) {
+      ++stats_.g_evaluations;
+      r.unique = excludes_zero(f_.slope_on(lo, hi));
+    }
+    return r;
+  }
+
   /// A piece that could not be excluded, verified if asked; nullopt when
   /// verification excludes it after all (on a monotone piece, equal end
   /// signs prove there is no root). Signs prove nothing where f may have a
@@ -375,6 +386,23 @@ bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
   return true;
 }
 
+/// Whether f = f0 + f1 e + (rest of radius R), an inclusion of f(t) on the
+/// piece t = t0 + t1 e (from center_radius), proves opposite signs of f at
+/// its ends e = -1 and e = +1: f(t0 - t1) lies in f0 - f1 +- R, f(t0 + t1)
+/// in f0 + f1 +- R. With a bounded inclusion (no pole) that is a root in the
+/// piece, and in its narrowed part, with no evaluation beyond f's own.
+template <affine_form X>
+bool proves_sign_change(const X& fx, typename X::symbol_type s) {
+  using T = typename X::value_type;
+  using out = rounding::outward;
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
+  if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf)) return false;
+  const T at_lo_max = out::up(out::up(f0 - f1) + r), at_lo_min = out::down(out::down(f0 - f1) - r);
+  const T at_hi_max = out::up(out::up(f0 + f1) + r), at_hi_min = out::down(out::down(f0 + f1) - r);
+  return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
+}
+
 /// The iterative search shared by first_root and all_roots.
 template <inclusion_number X, class F>
 class root_search {
@@ -433,6 +461,10 @@ public:
       const T m = std::midpoint(lo, hi);
       const bool small = hi - lo < T(opt_.tolerance);
       if (small || !(lo < m && m < hi)) {
+        // The form itself may prove the root: no sign test needed.
+        if constexpr (affine_form<X>)
+          if (opt_.verify && bounded && proves_sign_change(fx, t_symbol))
+            return points_.proven(lo, hi);
         const auto r = points_.candidate(
             lo, hi, small ? root_status::tolerance : root_status::resolution, bounded);
         if (r) return r;
