@@ -221,6 +221,7 @@ public:
   /// negative x gives empty().
   friend interval sqrt(const interval& x) noexcept {
     if (x.hi_ < 0) return empty();
+    if (x.lo_ < 0) ++detail::domain_clips;
     const T lo = x.lo_ <= 0 ? T(0) : nonnegative_down(std::sqrt(x.lo_));
     return {lo, Rounding::up(std::sqrt(x.hi_)), raw};
   }

@@ -419,6 +419,7 @@ private:
     const interval_type iv = to_interval(x);
     if (iv.is_empty() || iv.upper() < domain_floor) return empty();
     if (!iv.is_bounded()) return from_range(interval_f(iv));
+    if (iv.lower() < domain_floor) ++detail::domain_clips;
     const T a = std::max(iv.lower(), domain_floor), b = iv.upper();
     if (a == b) return from_range(interval_f(interval_type(a)));
     const detail::linearization<interval_type> lin = linearize(a, b);

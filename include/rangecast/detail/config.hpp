@@ -40,3 +40,14 @@
 #else
 #define RANGECAST_INLINE inline __attribute__((always_inline))
 #endif
+
+namespace rangecast::detail {
+
+/// How many inclusions on this thread dropped part of an operand's range
+/// because the function has no real value there (sqrt below 0). The result
+/// then encloses f only where f is defined: f is not continuous on the
+/// piece, and a sign change in it proves no root. The root search compares
+/// it before and after each evaluation; nothing else reads it.
+inline thread_local unsigned domain_clips = 0;
+
+} // namespace rangecast::detail

@@ -128,12 +128,12 @@ public:
 
   /// A piece that could not be excluded, verified if asked; nullopt when
   /// verification excludes it after all (on a monotone piece, equal end
-  /// signs prove there is no root). Signs prove nothing where f may have a
-  /// pole (an unbounded inclusion).
+  /// signs prove there is no root). Signs prove nothing where f may not be
+  /// continuous (a pole, an edge of its domain).
   RANGECAST_NOINLINE std::optional<root_estimate<T>> candidate(T lo, T hi, root_status status,
-                                                               bool bounded) {
+                                                               bool continuous) {
     root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
-    if (opt_.verify && bounded) {
+    if (opt_.verify && continuous) {
       const int s_lo = sign_at(lo), s_hi = sign_at(hi);
       if (s_lo * s_hi < 0 && !opt_.uniqueness) {
         r.status = root_status::verified;
@@ -386,21 +386,28 @@ bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
   return true;
 }
 
-/// Whether f = f0 + f1 e + (rest of radius R), an inclusion of f(t) on the
-/// piece t = t0 + t1 e (from center_radius), proves opposite signs of f at
-/// its ends e = -1 and e = +1: f(t0 - t1) lies in f0 - f1 +- R, f(t0 + t1)
-/// in f0 + f1 +- R. With a bounded inclusion (no pole) that is a root in the
-/// piece, and in its narrowed part, with no evaluation beyond f's own.
+/// Whether f = f0 + f1 e + (rest of radius R), an inclusion of f(t) for t
+/// = m + radius e on [lo, hi] (m, radius from center_radius), proves that f
+/// has opposite signs at lo and at hi. The ends are taken exactly, as
+/// e = (lo - m) / radius and (hi - m) / radius enclosed: e = +-1 would be
+/// points just outside the piece, where radius was rounded up. On a piece
+/// where f is continuous (no pole, no domain edge) that proves a root in
+/// [lo, hi], with no evaluation beyond the form's own.
 template <affine_form X>
-bool proves_sign_change(const X& fx, typename X::symbol_type s) {
+bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::value_type m,
+                        typename X::value_type radius, typename X::value_type lo,
+                        typename X::value_type hi) {
   using T = typename X::value_type;
-  using out = rounding::outward;
+  using I = interval<T, rounding::outward>;
   constexpr T inf = std::numeric_limits<T>::infinity();
   const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
-  if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf)) return false;
-  const T at_lo_max = out::up(out::up(f0 - f1) + r), at_lo_min = out::down(out::down(f0 - f1) - r);
-  const T at_hi_max = out::up(out::up(f0 + f1) + r), at_hi_min = out::down(out::down(f0 + f1) - r);
-  return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
+  if (!(radius > 0 && std::abs(f0) < inf && std::abs(f1) < inf && r < inf)) return false;
+  const auto at = [&](T t) {
+    const I e = intersect((I(t) - I(m)) / I(radius), I(-1, 1));
+    return I(f0) + I(f1) * e + I(-r, r);
+  };
+  const I at_lo = at(lo), at_hi = at(hi);
+  return (at_lo.upper() < 0 && at_hi.lower() > 0) || (at_lo.lower() > 0 && at_hi.upper() < 0);
 }
 
 /// The iterative search shared by first_root and all_roots.
@@ -438,11 +445,14 @@ public:
       }
 
       // 1. The range test: no zero in F means no root in the piece.
+      const unsigned clips = domain_clips;
+      const T piece_lo = lo, piece_hi = hi;
       const X fx = f_(variable(lo, hi, t_symbol));
       ++stats_.f_evaluations;
       if (!contains(to_interval(fx), T(0))) continue;
-      // A bounded inclusion means no pole in the piece: only then can a sign
-      // change prove a root (1/(t - 1) changes sign at t = 1 with no root).
+      // Only where f is continuous can a sign change prove a root: a bounded
+      // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
+      // root), and no clipped operand means no edge of f's domain.
       bool bounded = to_interval(fx).is_bounded();
       if constexpr (affine_form<X>) {
         // AA turns an overflow anywhere into "entire"; IA keeps the bounded
@@ -454,6 +464,7 @@ public:
           bounded = second.is_bounded();
         }
       }
+      const bool continuous = bounded && domain_clips == clips;
       if constexpr (affine_form<X>)
         if (opt_.narrowing && !narrow(fx, t_symbol, lo, hi)) continue;
 
@@ -461,18 +472,24 @@ public:
       const T m = std::midpoint(lo, hi);
       const bool small = hi - lo < T(opt_.tolerance);
       if (small || !(lo < m && m < hi)) {
-        // The form itself may prove the root: no sign test needed.
-        if constexpr (affine_form<X>)
-          if (opt_.verify && bounded && proves_sign_change(fx, t_symbol))
-            return points_.proven(lo, hi);
+        // The form itself may prove a root in the piece it was evaluated on,
+        // which narrowing showed to hold no root outside [lo, hi]: no sign
+        // test needed.
+        if constexpr (affine_form<X>) {
+          if (opt_.verify && continuous) {
+            const auto [m0, r0] = center_radius(piece_lo, piece_hi);
+            if (proves_sign_change(fx, t_symbol, m0, r0, piece_lo, piece_hi))
+              return points_.proven(lo, hi);
+          }
+        }
         const auto r = points_.candidate(
-            lo, hi, small ? root_status::tolerance : root_status::resolution, bounded);
+            lo, hi, small ? root_status::tolerance : root_status::resolution, continuous);
         if (r) return r;
         continue;
       }
 
       // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
-      if (opt_.method != root_method::pure && bounded) {
+      if (opt_.method != root_method::pure && continuous) {
         ++stats_.g_evaluations;
         if (points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol)))) {
           const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
