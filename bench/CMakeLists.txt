@@ -14,7 +14,8 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" rangecast_build_type)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${rangecast_build_type}}" rangecast_build_flags)
 set(rangecast_build_flags "${CMAKE_BUILD_TYPE}: ${rangecast_build_flags}")
 
-# bench/arith: one inclusion evaluation, rangecast against Boost.Interval.
+# bench/arith: one inclusion evaluation, rangecast against Boost.Interval; a
+# parsed equation's tape against the compiled equation (surfaces.hpp: GLM).
 add_executable(rangecast_bench_arith arith.cpp)
 set_target_properties(rangecast_bench_arith PROPERTIES OUTPUT_NAME arith)
 target_link_libraries(rangecast_bench_arith PRIVATE

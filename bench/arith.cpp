@@ -8,7 +8,9 @@
 // times. Every variant runs the same generic code. The summary gives the
 // median time, the ratio to the matching Boost mode (or to outward IA), and
 // the range each variant computed; then the cost of a normal at a hit, by
-// three directional duals or one dual with three partials.
+// three directional duals or one dual with three partials; then the same
+// surfaces parsed at run time (expression.hpp): the tape interpreter against
+// the compiled call operator, per number type.
 // Limits: one segment, so every branch is perfectly predicted (as for coherent
 // rays); iterations are independent, so an out-of-order CPU overlaps them (this
 // is throughput, not latency); it times evaluation, not root finding (that is
@@ -19,15 +21,18 @@
 
 #include <rangecast/affine.hpp>
 #include <rangecast/dual.hpp>
+#include <rangecast/expression.hpp>
 #include <rangecast/interval.hpp>
 #include <rangecast/reduced_affine.hpp>
 #include <rangecast/surfaces.hpp>
 
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -235,6 +240,128 @@ void bench_normal(benchmark::State& state) {
   }
 }
 
+// ---- tapes against compiled equations (expression.hpp) ----
+// Mitchell's ray segment for all; each equation's tape (parse) beside its compiled call
+// operator, which computes exactly what the tape computes (surfaces.hpp), so
+// the ratio is the cost of interpreting. Targets: 1.5 on interval and reduced
+// AA, 2 on double (where a compiled operation is a single instruction, cheaper
+// than any dispatch).
+
+/// The Chmutov octic T8(x) + T8(y) + T8(z) = 0, T8 = 128t^8 - 256t^6 + 160t^4
+/// - 32t^2 + 1 the Chebyshev polynomial: 38 operations, no two alike.
+struct chmutov {
+  static constexpr std::string_view equation =
+      "128x^8 - 256x^6 + 160x^4 - 32x^2 + 1 + 128y^8 - 256y^6 + 160y^4 - 32y^2 + 1 + "
+      "128z^8 - 256z^6 + 160z^4 - 32z^2 + 1";
+  template <class X>
+  X operator()(const X& x, const X& y, const X& z) const {
+    using rangecast::pow;
+    using rangecast::sqr;
+    const X x8 = pow(x, 8), x6 = pow(x, 6), x4 = pow(x, 4), x2 = sqr(x);
+    const X y8 = pow(y, 8), y6 = pow(y, 6), y4 = pow(y, 4), y2 = sqr(y);
+    const X z8 = pow(z, 8), z6 = pow(z, 6), z4 = pow(z, 4), z2 = sqr(z);
+    return 128.0 * x8 - 256.0 * x6 + 160.0 * x4 - 32.0 * x2 + 1.0 + 128.0 * y8 - 256.0 * y6 +
+           160.0 * y4 - 32.0 * y2 + 1.0 + 128.0 * z8 - 256.0 * z6 + 160.0 * z4 - 32.0 * z2 + 1.0;
+  }
+};
+
+/// h on the segment's t (an interval or a form), or at its midpoint (a double).
+template <class Number, class H>
+Number h_along(const ray_segment& s, const H& h) {
+  if constexpr (std::floating_point<Number>)
+    return h_at(h, s, (s.t_lo + s.t_hi) / 2);
+  else
+    return h_at(h, s, segment<Number>(s.t_lo, s.t_hi));
+}
+
+/// The segment every tape row runs on.
+const ray_segment& tape_segment() {
+  static const ray_segment s = make_ray(rangecast::surfaces::mitchell{});
+  return s;
+}
+
+/// The surface's equation, parsed once.
+template <class Surface>
+const rangecast::expression& tape_of() {
+  static const rangecast::expression tape = rangecast::parse(Surface::equation);
+  return tape;
+}
+
+template <class Number, class Surface, bool Tape>
+Number tape_or_compiled(const ray_segment& s) {
+  if constexpr (Tape)
+    return h_along<Number>(s, tape_of<Surface>());
+  else
+    return h_along<Number>(s, Surface{});
+}
+
+template <class Number, class Surface, bool Tape>
+void bench_tape(benchmark::State& state) {
+  ray_segment s = tape_segment();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    Number r = tape_or_compiled<Number, Surface, Tape>(s);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+/// One result as its range (a double as a point), to show both compute the same.
+template <class Number, class Surface, bool Tape>
+std::pair<double, double> tape_range() {
+  const Number r = tape_or_compiled<Number, Surface, Tape>(tape_segment());
+  if constexpr (std::floating_point<Number>) {
+    return {r, r};
+  } else {
+    const auto i = to_interval(r);
+    return {i.lower(), i.upper()};
+  }
+}
+
+struct tape_row {
+  std::string compiled, tape; // benchmark names
+  const char* surface;
+  const char* number;
+  std::size_t operations;
+  double target;
+  void (*run_compiled)(benchmark::State&);
+  void (*run_tape)(benchmark::State&);
+  std::pair<double, double> (*range_compiled)();
+  std::pair<double, double> (*range_tape)();
+};
+
+template <class Number, class Surface>
+tape_row make_tape_row(const char* surface, const char* number, double target) {
+  const std::string name = std::string(surface) + "/" + number;
+  return {"compiled/" + name,
+          "tape/" + name,
+          surface,
+          number,
+          tape_of<Surface>().operations(),
+          target,
+          bench_tape<Number, Surface, false>,
+          bench_tape<Number, Surface, true>,
+          tape_range<Number, Surface, false>,
+          tape_range<Number, Surface, true>};
+}
+
+template <class Surface>
+void add_tape_rows(std::vector<tape_row>& rows, const char* surface) {
+  rows.push_back(make_tape_row<rangecast::interval<double>, Surface>(surface, "interval", 1.5));
+  rows.push_back(make_tape_row<rangecast::reduced_affine<double>, Surface>(surface, "reduced", 1.5));
+  rows.push_back(make_tape_row<double, Surface>(surface, "double", 2.0));
+}
+
+const std::vector<tape_row>& tape_rows() {
+  static const std::vector<tape_row> rows = [] {
+    std::vector<tape_row> r;
+    add_tape_rows<rangecast::surfaces::mitchell>(r, "mitchell");
+    add_tape_rows<rangecast::surfaces::torus>(r, "torus");
+    add_tape_rows<chmutov>(r, "chmutov");
+    return r;
+  }();
+  return rows;
+}
+
 // ---- output ----
 
 /// The usual console output; also keeps each benchmark's median and
@@ -300,6 +427,31 @@ void print_summary(const summary_reporter& rep, const std::vector<variant>& vari
   }
 }
 
+void print_tape_summary(const summary_reporter& rep) {
+  bool header = false;
+  for (const tape_row& row : tape_rows()) {
+    if (!rep.median_ns.count(row.compiled) || !rep.median_ns.count(row.tape)) continue;
+    if (!header) {
+      std::printf(
+          "\ntapes: each equation parsed (expression.hpp) beside its compiled call operator, "
+          "on the segment above (a double: at its midpoint)\n");
+      std::printf("%-9s %-9s %4s %12s %6s %9s %6s %6s %6s  %s\n", "equation", "number", "ops",
+                  "compiled ns", "cv", "tape ns", "cv", "ratio", "target", "same result");
+      header = true;
+    }
+    const double compiled = rep.median_ns.at(row.compiled), tape = rep.median_ns.at(row.tape);
+    const auto cv = [&](const std::string& name) {
+      char text[16] = "-";
+      if (rep.cv.count(name)) std::snprintf(text, sizeof text, "%.1f%%", 100 * rep.cv.at(name));
+      return std::string(text);
+    };
+    const bool same = row.range_compiled() == row.range_tape();
+    std::printf("%-9s %-9s %4zu %12.2f %6s %9.2f %6s %6.2f %6.1f  %s\n", row.surface, row.number,
+                row.operations, compiled, cv(row.compiled).c_str(), tape, cv(row.tape).c_str(),
+                tape / compiled, row.target, same ? "yes" : "no");
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -323,8 +475,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(v.name.c_str(), v.run);
   benchmark::RegisterBenchmark("normal/3-duals", bench_normal<1>);
   benchmark::RegisterBenchmark("normal/gradient", bench_normal<3>);
+  // Each tape beside its compiled equation, so that both see the same machine state.
+  for (const tape_row& row : tape_rows()) {
+    benchmark::RegisterBenchmark(row.compiled.c_str(), row.run_compiled);
+    benchmark::RegisterBenchmark(row.tape.c_str(), row.run_tape);
+  }
   summary_reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   print_summary(reporter, variants);
+  print_tape_summary(reporter);
   benchmark::Shutdown();
 }

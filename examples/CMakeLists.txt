@@ -8,10 +8,12 @@ rangecast_find(Threads)
 add_executable(dependency dependency.cpp)
 target_link_libraries(dependency PRIVATE rangecast::rangecast rangecast_warnings)
 
-# The renderer: the Table 1 surfaces into image files. Its ray casters are
-# compiled one arithmetic per translation unit (catalog_render.hpp).
+# The renderer: the Table 1 surfaces, or an equation given as text, into image
+# files. Its ray casters are compiled one arithmetic per translation unit for
+# the catalog (catalog_render.hpp) and in one of their own for equations
+# (equation_render.hpp).
 add_executable(rangecast-render render.cpp catalog_render_ia.cpp catalog_render_aa.cpp
-  catalog_render_raa.cpp)
+  catalog_render_raa.cpp equation_render.cpp)
 target_link_libraries(rangecast-render PRIVATE rangecast::raycast rangecast_warnings
   OpenImageIO::OpenImageIO CLI11::CLI11 Threads::Threads)
 # OPTIONAL: installing the library must not need the renderer built first.

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include <rangecast/affine.hpp>
+#include <rangecast/expression.hpp>
 #include <rangecast/io.hpp>
 #include <rangecast/raycast.hpp>
 #include <rangecast/roots.hpp>
@@ -62,5 +63,14 @@ int main() {
   std::cout << "gyroid: " << image.totals.hits << " of " << image.totals.pixels << " pixels hit\n";
   expect(image.totals.hits > 64 * 64 / 4 && image.totals.hits < 64 * 64,
          "the gyroid fills part of the picture");
+
+  // The same from text.
+  const expression drop = parse("4(x^2 + y^2) - (1 + z)(1 - z)^3");
+  frame drop_image = render<reduced_affine<>>(drop, s, {.width = 64, .height = 64});
+  double inside = drop(0.0, 0.0, 0.0); // -1
+  std::cout << "drop: " << drop_image.totals.hits << " pixels hit, " << inside << " inside\n";
+  expect(drop_image.totals.hits > 0 && drop_image.totals.hits < 64 * 64 / 4,
+         "the drop, small in the gyroid's box, is in the picture");
+  expect(inside == -1, "the drop's equation is -1 at the origin");
   return failures == 0 ? 0 : 1;
 }

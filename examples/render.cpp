@@ -1,7 +1,9 @@
-// rangecast-render: ray casts the paper's Table 1 surfaces (or one of them)
-// into image files. With no arguments it renders all nine at 512x512 into
-// out/, with cost heatmaps and a labelled contact sheet.
+// rangecast-render: ray casts the paper's Table 1 surfaces (or one of them,
+// or an equation of your own) into image files. With no arguments it
+// renders all nine at 512x512 into out/, with cost heatmaps and a labelled
+// contact sheet.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,10 +21,12 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <rangecast/expression.hpp>
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
 #include "catalog_render.hpp"
+#include "equation_render.hpp"
 #include "images.hpp"
 
 namespace fs = std::filesystem;
@@ -45,6 +49,8 @@ struct settings {
   bool out_dir_given = false;
   std::string output, depth, heatmap, levels; // single-surface outputs
   bool quiet = false;
+  std::string equation, box, eye, target; // --equation and its view
+  double fov = 32;
 };
 
 std::vector<std::string> surface_names() {
@@ -92,6 +98,82 @@ void check_memory(int width, int height) {
   }
 }
 
+/// "a,b,...": finite numbers separated by commas (spaces around them are
+/// fine); a bad one is named with its 1-based column in text.
+std::vector<double> parse_numbers(const char* option, const std::string& text) {
+  std::vector<double> out;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    std::size_t a = begin, b = end;
+    while (a < b && text[a] == ' ')
+      ++a;
+    while (b > a && text[b - 1] == ' ')
+      --b;
+    if (a < b && text[a] == '+') ++a;
+    double v = 0;
+    const auto [stop, ec] = std::from_chars(text.data() + a, text.data() + b, v);
+    if (a == b || ec != std::errc{} || stop != text.data() + b || !(std::abs(v) <= 1e300))
+      throw usage_error(std::string(option) + " '" + text +
+                        "': expected a number between -1e300 and 1e300 at column " +
+                        std::to_string(a + 1));
+    out.push_back(v);
+    if (end == text.size()) return out;
+    begin = end + 1;
+  }
+}
+
+/// The column at which the n-th number (from 0) of a comma-separated list
+/// starts, or just past the text if there are fewer.
+std::size_t column_of_number(const std::string& text, std::size_t n) {
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t comma = text.find(',', at);
+    if (comma == std::string::npos) return text.size() + 1;
+    at = comma + 1;
+  }
+  return at + 1;
+}
+
+std::string numbers_text(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " number" : " numbers");
+}
+
+/// --box: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1.
+box parse_box(const std::string& text) {
+  const std::vector<double> v = parse_numbers("--box", text);
+  if (v.size() != 2 && v.size() != 6)
+    throw usage_error("--box '" + text + "': expected lo,hi or x0,y0,z0,x1,y1,z1, not " +
+                      numbers_text(v.size()) + ", at column " +
+                      std::to_string(column_of_number(text, std::min<std::size_t>(v.size(), 6))));
+  const box b = v.size() == 2 ? box{glm::dvec3(v[0]), glm::dvec3(v[1])}
+                              : box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (b.lo[axis] < b.hi[axis]) continue;
+    const char* names[] = {"x", "y", "z"};
+    const std::string lo = v.size() == 2 ? "lo" : names[axis] + std::string("0");
+    const std::string hi = v.size() == 2 ? "hi" : names[axis] + std::string("1");
+    char text_lo[32], text_hi[32];
+    std::snprintf(text_lo, sizeof text_lo, "%g", b.lo[axis]);
+    std::snprintf(text_hi, sizeof text_hi, "%g", b.hi[axis]);
+    throw usage_error(
+        "--box '" + text + "': " + lo + " = " + text_lo + " is not below " + hi + " = " + text_hi +
+        " at column " +
+        std::to_string(column_of_number(text, v.size() == 2 ? 0 : std::size_t(axis))));
+  }
+  return b;
+}
+
+/// --eye, --target: x,y,z.
+glm::dvec3 parse_point(const char* option, const std::string& text) {
+  const std::vector<double> v = parse_numbers(option, text);
+  if (v.size() != 3)
+    throw usage_error(std::string(option) + " '" + text + "': expected x,y,z, not " +
+                      numbers_text(v.size()) + ", at column " +
+                      std::to_string(column_of_number(text, std::min<std::size_t>(v.size(), 3))));
+  return {v[0], v[1], v[2]};
+}
+
 /// Fails now, before any work, if path cannot be written: a known image
 /// extension, and an existing writable directory.
 void check_writable(const std::string& path, const char* what) {
@@ -123,6 +205,88 @@ std::function<void(int, int)> progress_for(const std::string& name, bool quiet) 
   };
 }
 
+/// The image, and the heatmap and depth image if asked for, of one frame.
+void write_outputs(const frame& f, const settings& s) {
+  oiio::ImageBuf color = color_image(f, is_float_format(s.output));
+  write_image(color, s.output,
+              is_float_format(s.output) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+  if (!s.heatmap.empty()) {
+    oiio::ImageBuf cost = cost_image(f);
+    write_image(cost, s.heatmap,
+                is_float_format(s.heatmap) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+  }
+  if (!s.depth.empty()) {
+    oiio::ImageBuf depth = depth_image(f);
+    write_image(depth, s.depth, oiio::TypeDesc::FLOAT);
+  }
+  if (!s.levels.empty()) {
+    oiio::ImageBuf levels = levels_image(f);
+    write_image(levels, s.levels,
+                is_float_format(s.levels) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+  }
+}
+
+/// One line of what a render did.
+void print_summary(const std::string& name, const render_options& o, const frame& f) {
+  const auto& t = f.totals;
+  std::printf("%-18s %-3s %-15s %-8s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px  hits %6zu "
+              "(%.1f%% verified)\n",
+              name.c_str(), to_string(o.arith), to_string(o.method), o.beams ? "beams" : "per-ray",
+              f.width, f.height, t.seconds * 1e3, double(t.pixels) / t.seconds / 1e6,
+              double(t.inclusion_evaluations()) / double(t.pixels), t.hits,
+              t.hits ? 100.0 * double(t.status_counts[int(pixel_status::verified)]) / double(t.hits)
+                     : 0.0);
+  std::fflush(stdout);
+}
+
+std::string point_text(const glm::dvec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%g,%g,%g", p.x, p.y, p.z);
+  return text;
+}
+
+/// --equation: the scene from --box, --eye, --target and --fov (or their
+/// defaults), one render, its files and summary.
+int run_equation(settings& s) {
+  const expression h = [&] {
+    try {
+      return parse(s.equation);
+    } catch (const parse_error& e) {
+      throw usage_error(std::string("--equation: ") + e.what());
+    }
+  }();
+  if (!(s.fov > 0 && s.fov < 180)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", s.fov);
+    throw usage_error(std::string("--fov must be in (0, 180) degrees, got ") + text);
+  }
+  std::optional<glm::dvec3> eye, target;
+  if (!s.eye.empty()) eye = parse_point("--eye", s.eye);
+  if (!s.target.empty()) target = parse_point("--target", s.target);
+  // Every input checked: now the search, if there is no box.
+  const bool searched = s.box.empty();
+  const box b = searched ? examples::plausible_box(h) : parse_box(s.box);
+  const scene view =
+      examples::framing(b, double(s.render.width) / s.render.height, s.fov, eye, target);
+  const glm::dvec3 sight = view.view.target - view.view.eye;
+  if (!(glm::length(sight) > 0)) throw usage_error("--eye and --target must be different points");
+  if (!(glm::length(glm::cross(sight, view.view.up)) > 1e-9 * glm::length(sight)))
+    throw usage_error("--eye straight above or below --target: the camera keeps z up, so look "
+                      "from a little to the side");
+
+  render_options o = s.render;
+  o.progress = progress_for("equation", s.quiet);
+  const frame f = examples::render_equation(h, view, o);
+  write_outputs(f, s);
+  if (!s.quiet) {
+    print_summary("equation", o, f);
+    std::printf("  box %s,%s%s, eye %s, target %s, fov %g\n", point_text(b.lo).c_str(),
+                point_text(b.hi).c_str(), searched ? " (searched; --box sets it)" : "",
+                point_text(view.view.eye).c_str(), point_text(view.view.target).c_str(), s.fov);
+  }
+  return 0;
+}
+
 int run(int argc, char** argv) {
   settings s;
   const auto names = surface_names();
@@ -143,6 +307,13 @@ int run(int argc, char** argv) {
                "(the surfaces of de Cusatis, de Figueiredo and Gattass, Table 1).",
                "rangecast-render"};
   app.footer(
+      "Equations: x, y, z, numbers (2, .5, 1e-3), pi, e, + - * / and ^ with a constant integer\n"
+      "exponent, parentheses, sqr sqrt exp log sin cos abs min max pow(a, n); 4x^2, 2(x + y),\n"
+      "(x + 1)(x - 1) and xyz multiply. Without --box, a search along rays from the origin\n"
+      "picks a cube around the sign changes of the equation it finds (out to 100), or takes\n"
+      "[-2, 2]^3. Without --eye, the camera looks from the Table 1 views' direction (from +x,\n"
+      "-y, +z) at --target (default: the box's centre), just far enough to see the whole box.\n"
+      "\n"
       "Examples:\n"
       "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
       "  rangecast-render --list                 the catalog with its equations\n"
@@ -150,6 +321,8 @@ int run(int argc, char** argv) {
       "  rangecast-render -s mitchell -a aa --method hybrid-brent --size 1024 -o m.exr --depth "
       "m-depth.exr\n"
       "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
+      "  rangecast-render --equation \"x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3\" -o quartic.png\n"
+      "  rangecast-render --equation \"sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)\" --box -3,3\n"
       "\n"
       "The defaults are the fastest configuration that proves its hits: reduced\n"
       "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
@@ -160,10 +333,29 @@ int run(int argc, char** argv) {
   std::string arith = to_string(s.render.arith), method = "pure", rounding = "outward",
               domain = "box";
   double tolerance = s.render.tolerance;
-  app.add_flag("--list", list, "Print the surfaces and their equations, then exit");
-  app.add_option("-s,--surface", s.surface, "Surface name, or all")
-      ->check(CLI::IsMember(surface_choices))
-      ->capture_default_str();
+  app.add_flag("--list", list,
+               "Print the surfaces and their equations (each one an --equation), then exit");
+  auto* surface_option = app.add_option("-s,--surface", s.surface, "Surface name, or all")
+                             ->check(CLI::IsMember(surface_choices))
+                             ->capture_default_str();
+  auto* equation_option =
+      app.add_option("--equation", s.equation,
+                     "Render h(x, y, z) = 0 for this equation (syntax below) instead of a Table "
+                     "1 surface")
+          ->excludes(surface_option);
+  app.add_option("--box", s.box,
+                 "The box for --equation: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1 "
+                 "(default below)")
+      ->needs(equation_option);
+  app.add_option("--eye", s.eye, "The camera's position for --equation: x,y,z (default below)")
+      ->needs(equation_option);
+  app.add_option("--target", s.target,
+                 "The point the camera looks at for --equation: x,y,z (default: the box's "
+                 "centre)")
+      ->needs(equation_option);
+  app.add_option("--fov", s.fov, "The vertical field of view for --equation, in degrees")
+      ->capture_default_str()
+      ->needs(equation_option);
   app.add_option("-a,--arithmetic", arith, "ia (interval), aa (affine), raa (reduced affine)")
       ->check(CLI::IsMember(arithmetics))
       ->capture_default_str();
@@ -195,8 +387,9 @@ int run(int argc, char** argv) {
                  "Cost heatmap for one surface (inclusion evaluations per pixel)");
   app.add_option("--levels", s.levels,
                  "Beam picture for one surface: the tile level each pixel's search started from");
-  auto* dir_option =
-      app.add_option("--out-dir", s.out_dir, "Directory for --surface all")->capture_default_str();
+  auto* dir_option = app.add_option("--out-dir", s.out_dir, "Directory for --surface all")
+                         ->capture_default_str()
+                         ->excludes(equation_option);
   app.add_flag("-q,--quiet", s.quiet, "No progress, no summary lines");
 
   try {
@@ -230,7 +423,10 @@ int run(int argc, char** argv) {
                       std::to_string(tolerance));
   s.render.tolerance = tolerance;
 
-  const bool all = s.surface == "all";
+  if (equation_option->count() > 0) {
+    if (s.output.empty()) s.output = "equation.png";
+  }
+  const bool all = s.surface == "all" && equation_option->count() == 0;
   if (all && !(s.output.empty() && s.depth.empty() && s.heatmap.empty() && s.levels.empty()))
     throw usage_error(
         "--output, --depth, --heatmap and --levels name files for one surface; with --surface "
@@ -261,6 +457,7 @@ int run(int argc, char** argv) {
         if (same(files[a], files[b]))
           throw usage_error("--output, --depth, --heatmap and --levels must name different files");
   }
+  if (equation_option->count() > 0) return run_equation(s);
 
   std::vector<std::pair<std::string, oiio::ImageBuf>> tiles, cost_tiles, level_tiles;
   surfaces::for_each([&](auto surface) {
@@ -270,47 +467,24 @@ int run(int argc, char** argv) {
     o.progress = progress_for(name, s.quiet);
     const frame f = examples::render_catalog(name, o);
 
-    const std::string image = all ? (fs::path(s.out_dir) / (name + ".png")).string() : s.output;
-    oiio::ImageBuf color = color_image(f, is_float_format(image));
-    write_image(color, image,
-                is_float_format(image) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
-    oiio::ImageBuf cost = cost_image(f);
-    if (all || !s.heatmap.empty()) {
-      const std::string path =
-          all ? (fs::path(s.out_dir) / (name + "-cost.png")).string() : s.heatmap;
-      write_image(cost, path,
-                  is_float_format(path) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
-    }
-    if (!s.depth.empty()) {
-      oiio::ImageBuf depth = depth_image(f);
-      write_image(depth, s.depth, oiio::TypeDesc::FLOAT);
-    }
-    if (o.beams && (all || !s.levels.empty())) {
-      oiio::ImageBuf levels = levels_image(f);
-      const std::string path =
-          all ? (fs::path(s.out_dir) / (name + "-levels.png")).string() : s.levels;
-      write_image(levels, path,
-                  is_float_format(path) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
-      if (all) level_tiles.emplace_back(std::string(surface.title), levels);
-    }
     if (all) {
-      tiles.emplace_back(std::string(surface.title),
-                         is_float_format(image) ? color_image(f, false) : color);
+      const auto path = [&](const char* suffix) {
+        return (fs::path(s.out_dir) / (name + suffix)).string();
+      };
+      oiio::ImageBuf color = color_image(f, false), cost = cost_image(f);
+      write_image(color, path(".png"), oiio::TypeDesc::UINT8);
+      write_image(cost, path("-cost.png"), oiio::TypeDesc::UINT8);
+      tiles.emplace_back(std::string(surface.title), color);
       cost_tiles.emplace_back(std::string(surface.title), cost);
+      if (o.beams) {
+        oiio::ImageBuf levels = levels_image(f);
+        write_image(levels, path("-levels.png"), oiio::TypeDesc::UINT8);
+        level_tiles.emplace_back(std::string(surface.title), levels);
+      }
+    } else {
+      write_outputs(f, s);
     }
-
-    if (!s.quiet) {
-      const auto& t = f.totals;
-      std::printf(
-          "%-18s %-3s %-15s %-8s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px  hits %6zu "
-          "(%.1f%% verified)\n",
-          name.c_str(), to_string(o.arith), to_string(o.method), o.beams ? "beams" : "per-ray",
-          f.width, f.height, t.seconds * 1e3, double(t.pixels) / t.seconds / 1e6,
-          double(t.inclusion_evaluations()) / double(t.pixels), t.hits,
-          t.hits ? 100.0 * double(t.status_counts[int(pixel_status::verified)]) / double(t.hits)
-                 : 0.0);
-      std::fflush(stdout);
-    }
+    if (!s.quiet) print_summary(name, o, f);
   });
 
   if (all) {

@@ -377,6 +377,60 @@ TEST_CASE("Chebyshev sqr of x in [1, 3] is [0, 9], min_range's [1, 9]", "[affine
   CHECK(width(sqr(X) - 4.0 * X) == Approx(16));
 }
 
+// ---- min and max ----
+
+TEST_CASE("min and max: the certain operand itself, else (x + y -+ |x - y|)/2",
+          "[affine][minmax]") {
+  SECTION("where the order is certain, the operand, symbols and all") {
+    const aa x(iv(-1, 2));
+    const aa m = min(x, x + 1.0), M = max(x - 3.0, x);
+    REQUIRE(x.size() == 1);
+    const noise_symbol s = x.term(0).first;
+    CHECK(m.coefficient(s) == x.coefficient(s));
+    CHECK(m.center() == x.center());
+    CHECK(M.coefficient(s) == x.coefficient(s));
+    // IA would not know: [-1, 2] and [0, 3] overlap.
+    CHECK(to_interval(min(x, x + 1.0)) == to_interval(x));
+    CHECK(to_interval(max(x, 5.0)) == iv(5.0));
+  }
+  SECTION("where it is not, correlation is kept: min(x, 2 - x) on [0, 2] is [0, 1]") {
+    const aa x(iv(0, 2));
+    const iv m = to_interval(min(x, 2.0 - x)), M = to_interval(max(x, 2.0 - x));
+    CHECK(m.lower() == Approx(0).margin(1e-12));
+    CHECK(m.upper() == Approx(1));
+    CHECK(M.lower() == Approx(1));
+    CHECK(M.upper() == Approx(2));
+    // IA: min([0, 2], [0, 2]) = [0, 2].
+    CHECK(width(min(iv(0, 2), 2.0 - iv(0, 2))) == Approx(2));
+  }
+  SECTION("random forms, reduced and full, enclose min and max at every point") {
+    rng g(23);
+    long points = 0;
+    for (int k = 0; k < 20000; ++k) {
+      const iv X = random_box(g), Y = random_box(g);
+      const double c = g.uniform(-4, 4);
+      const aa x(X), y(Y);
+      const affine<double, 1> x1(X), y1(Y);
+      // Correlated operands too: x against a function of itself.
+      const aa u = x * c + 1.0;
+      const iv ranges[] = {to_interval(min(x, y)),   to_interval(max(x, y)),
+                           to_interval(min(x1, y1)), to_interval(max(x1, y1)),
+                           to_interval(min(x, u)),   to_interval(max(u, x))};
+      for (int j = 0; j < 4; ++j) {
+        const ld px = point_in(g, X), py = point_in(g, Y), pu = px * c + 1;
+        const ld expected[] = {std::min(px, py), std::max(px, py), std::min(px, py),
+                               std::max(px, py), std::min(px, pu), std::max(pu, px)};
+        for (int r = 0; r < 6; ++r) {
+          ++points;
+          INFO(X << ", " << Y << ", c = " << c << ": case " << r << ", " << ranges[r]);
+          REQUIRE(encloses(ranges[r], expected[r]));
+        }
+      }
+    }
+    CHECK(points == 480000);
+  }
+}
+
 // ---- degenerate inputs ----
 
 TEST_CASE("degenerate inputs give entire or empty, never NaN", "[affine][degenerate]") {

@@ -1,9 +1,11 @@
 # tests/cli_test.cmake: rangecast-render's command line, run by CTest as
 #   cmake -DRENDER=<rangecast-render> -DOIIOTOOL=<oiiotool or empty> -DWORK=<dir> -P cli_test.cmake
 # Every bad input: exit status 2, one line on stderr naming the problem (and
-# the valid choices where there are choices), nothing on stdout, no file
-# written. A good run: exit 0, readable images of the right size, no
-# ".partial" files left. --list: nine lines with equations. --help: exit 0.
+# the valid choices where there are choices, the column in an equation or a
+# list of numbers), nothing on stdout, no file written. A good run: exit 0,
+# readable images of the right size, no ".partial" files left. --equation
+# with its box and camera, defaulted and given. --list: nine lines with
+# equations, each of which --equation renders. --help: exit 0.
 cmake_minimum_required(VERSION 3.20)
 
 foreach(var RENDER WORK)
@@ -122,6 +124,51 @@ expect_usage_error("per-surface files with all" "--output.*--surface all" -s all
 expect_usage_error("unknown option" "--frobnicate" ${one} --frobnicate)
 expect_usage_error("two outputs, one file" "must name different files" ${one} -o a.png --heatmap ./a.png)
 
+# --equation, and the box and camera that go with it. A bad one would render
+# equation.png if it were taken.
+set(eq --equation "x^2 + y^2 + z^2 - 1" --size 8)
+expect_usage_error("unknown function" "--equation: unknown function 'sine' at column 1$"
+  --equation "sine(x)" --size 8)
+expect_usage_error("unbalanced ')'" "--equation: unbalanced '\\)' at column 7$"
+  --equation "x + y )" --size 8)
+expect_usage_error("missing operand" "--equation: expected an expression after '\\+' at column 7$"
+  --equation "x + y +" --size 8)
+# (CMake drops empty arguments: blank ones stand for them.)
+expect_usage_error("blank equation" "--equation: expected an expression at column 3$"
+  --equation "  " --size 8)
+expect_usage_error("unbalanced '('" "--equation: unbalanced '\\(' at column 4$"
+  --equation "sin(x" --size 8)
+expect_usage_error("non-integer exponent" "--equation: the exponent 0\\.5 of '\\^' is not an integer at column 2$"
+  --equation "x^0.5" --size 8)
+expect_usage_error("unknown name" "--equation: unknown name 'w' .* at column 5$"
+  --equation "x + w" --size 8)
+expect_usage_error("box not a number" "--box '1,2,x': expected a number .* at column 5$" ${eq} --box 1,2,x)
+expect_usage_error("box blank" "--box ' ': expected a number .* at column 2$" ${eq} --box " ")
+expect_usage_error("box empty item" "--box '1,,2': expected a number .* at column 3$" ${eq} --box 1,,2)
+expect_usage_error("box infinite" "--box '1,inf': expected a number .* at column 3$" ${eq} --box 1,inf)
+expect_usage_error("box three numbers" "--box '1,2,3': expected lo,hi or x0,y0,z0,x1,y1,z1, not 3 numbers, at column 6$"
+  ${eq} --box 1,2,3)
+expect_usage_error("box seven numbers" "not 7 numbers, at column 13$" ${eq} --box 0,0,0,1,1,1,1)
+expect_usage_error("box lo above hi" "--box '2,1': lo = 2 is not below hi = 1 at column 1$" ${eq} --box 2,1)
+expect_usage_error("box y0 above y1" "--box '0,0,0,1,-1,1': y0 = 0 is not below y1 = -1 at column 3$"
+  ${eq} --box 0,0,0,1,-1,1)
+expect_usage_error("box flat" "z0 = 1 is not below z1 = 1 at column 5$" ${eq} --box 0,0,1,1,1,1)
+expect_usage_error("eye two numbers" "--eye '1,2': expected x,y,z, not 2 numbers, at column 4$" ${eq} --eye 1,2)
+expect_usage_error("target not a number" "--target '0,a,0': expected a number .* at column 3$"
+  ${eq} --target 0,a,0)
+expect_usage_error("eye on target" "--eye and --target must be different points" ${eq} --eye 1,1,1
+  --target 1,1,1)
+expect_usage_error("eye straight above" "--eye straight above or below --target" ${eq} --eye 0,0,5)
+foreach(fov 0 180 -3)
+  expect_usage_error("fov ${fov}" "--fov must be in \\(0, 180\\) degrees, got ${fov}$" ${eq} --fov ${fov})
+endforeach()
+expect_usage_error("fov not a number" "--fov" ${eq} --fov wide)
+expect_usage_error("box without an equation" "--box requires --equation" -s sphere --size 8 --box -1,1)
+expect_usage_error("eye without an equation" "--eye requires --equation" -s sphere --size 8 --eye 1,2,3)
+expect_usage_error("equation and surface" "--surface excludes --equation" ${eq} -s sphere)
+expect_usage_error("equation and out-dir" "--equation excludes --out-dir" ${eq} --out-dir .)
+expect_usage_error("equation, bad output" "--output 'x\\.xyz'.*unknown image format" ${eq} -o x.xyz)
+
 # Not writable: a read-only directory "ro". Root writes there anyway, so
 # first see whether the permissions stop a write at all.
 fresh_work()
@@ -217,6 +264,73 @@ elseif(OIIOTOOL)
   endif()
 endif()
 
+# ---- --equation: good runs ----
+
+# The default box (a search) and camera, every output, the summary and its box line.
+fresh_work()
+file(MAKE_DIRECTORY "${WORK}/tmp")
+execute_process(COMMAND "${RENDER}" --equation "x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3"
+  --size 32 -o tmp/e.png --heatmap tmp/eh.png --depth tmp/ed.exr
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+  fail("equation run: exit status ${rc}, stderr [${err}]")
+endif()
+if(NOT out MATCHES "^equation +aa +pure +32x32 .*hits +[1-9][0-9]* .*\n  box -1\\.2,-1\\.2,-1\\.2,1\\.2,1\\.2,1\\.2 \\(searched; --box sets it\\), eye [-0-9.,]+, target 0,0,0, fov 32\n$")
+  fail("equation run: unexpected summary: [${out}]")
+endif()
+files_in_work(left tmp tmp/e.png tmp/eh.png tmp/ed.exr)
+if(left)
+  fail("equation run: files besides the three images: ${left}")
+endif()
+foreach(image e.png eh.png ed.exr)
+  if(NOT EXISTS "${WORK}/tmp/${image}")
+    fail("equation run: tmp/${image} not written")
+  elseif(OIIOTOOL)
+    set(expected "32 x +32, 3 channel, uint8 png")
+    if(image STREQUAL "ed.exr")
+      set(expected "32 x +32, 1 channel, float openexr")
+    endif()
+    execute_process(COMMAND "${OIIOTOOL}" --info "tmp/${image}" WORKING_DIRECTORY "${WORK}"
+      RESULT_VARIABLE info_rc OUTPUT_VARIABLE info ERROR_VARIABLE info_err)
+    if(NOT info_rc EQUAL 0 OR NOT info MATCHES "${expected}")
+      fail("equation run: tmp/${image} reads as [${info}${info_err}], expected [${expected}]")
+    endif()
+  endif()
+endforeach()
+message(STATUS "ok   equation run: searched box, three images, summary")
+
+# Every other option with it: arithmetic, method, rounding, domain, narrowing,
+# tolerance, threads, a given box and camera, a WxH size; the default name.
+fresh_work()
+execute_process(COMMAND "${RENDER}" --equation "max(x^2 + y^2 + z^2 - 1, 0.25 - min(y^2 + z^2, x^2 + y^2))"
+  -a ia -m hybrid-newton --rounding none --domain far -t 1e-3 -j 1 --box -1.5,1.5
+  --eye 4,-5,3 --target 0,0,0.1 --fov 30 --size 24x16 -q
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+files_in_work(left equation.png)
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "" OR NOT err STREQUAL "" OR left)
+  fail("equation -q run: exit ${rc}, stdout [${out}], stderr [${err}], extra files [${left}]")
+elseif(OIIOTOOL)
+  execute_process(COMMAND "${OIIOTOOL}" --info equation.png WORKING_DIRECTORY "${WORK}"
+    RESULT_VARIABLE info_rc OUTPUT_VARIABLE info ERROR_VARIABLE info_err)
+  if(NOT info_rc EQUAL 0 OR NOT info MATCHES "24 x +16, 3 channel, uint8 png")
+    fail("equation -q run: equation.png reads as [${info}${info_err}]")
+  else()
+    message(STATUS "ok   equation -q run: every option, default name equation.png, 24x16")
+  endif()
+endif()
+
+# Reduced AA, AA' and a six-number box, into a float image; the summary names the box given.
+fresh_work()
+execute_process(COMMAND "${RENDER}" --equation "sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)"
+  -a raa --no-narrowing --box -3,-3,-1,3,3,1 --size 16 -o g.exr
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/g.exr"
+    OR NOT out MATCHES "^equation +raa .*\n  box -3,-3,-1,3,3,1, eye ")
+  fail("equation raa run: exit ${rc}, stdout [${out}], stderr [${err}]")
+else()
+  message(STATUS "ok   equation raa run: a given box, an EXR")
+endif()
+
 # ---- --list and --help ----
 fresh_work()
 execute_process(COMMAND "${RENDER}" --list WORKING_DIRECTORY "${WORK}"
@@ -232,12 +346,21 @@ else()
     if(NOT line MATCHES "^${name} +[A-Z][A-Za-z +-]* +[-(0-9a-z].*\\^2.*")
       fail("--list: line [${line}] is not '${name} <title> <equation>'")
     endif()
+    # The equation (after the name and title columns, 18 and 14 wide) is an --equation.
+    string(SUBSTRING "${line}" 34 -1 equation)
+    execute_process(COMMAND "${RENDER}" --equation "${equation}" --size 8 -q -o l.png
+      WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE list_rc ERROR_VARIABLE list_err)
+    if(NOT list_rc EQUAL 0)
+      fail("--list: '${equation}' does not render as an --equation: ${list_err}")
+    endif()
+    file(REMOVE "${WORK}/l.png")
   endforeach()
-  message(STATUS "ok   --list: 9 lines")
+  message(STATUS "ok   --list: 9 lines, each equation renders with --equation")
 endif()
 execute_process(COMMAND "${RENDER}" --help WORKING_DIRECTORY "${WORK}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "--surface" OR NOT out MATCHES "--tolerance")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "--surface" OR NOT out MATCHES "--tolerance"
+    OR NOT out MATCHES "--equation" OR NOT out MATCHES "--box" OR NOT out MATCHES "\\[-2, 2\\]\\^3")
   fail("--help: exit ${rc}, stdout [${out}], stderr [${err}]")
 else()
   message(STATUS "ok   --help")

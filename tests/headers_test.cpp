@@ -1,16 +1,17 @@
-// Tests for what the headers promise at compile time: the number types do not
-// pull in <ostream> (io.hpp does), the concepts accept the callables the
-// library runs on and refuse the others, the default number type, and the
-// umbrella header.
+// Tests for what the headers promise at compile time: the number types and
+// expression.hpp do not pull in <ostream> (io.hpp does), the concepts accept
+// the callables the library runs on and refuse the others, the default number
+// type, and the umbrella header.
 #include <rangecast/affine.hpp>
 #include <rangecast/dual.hpp>
+#include <rangecast/expression.hpp>
 #include <rangecast/interval.hpp>
 #include <rangecast/roots.hpp>
 
 // Checked before anything else is included: libstdc++ defines _GLIBCXX_OSTREAM
 // in <ostream> (other libraries have other guards; the check is libstdc++'s).
 #if defined(__GLIBCXX__) && defined(_GLIBCXX_OSTREAM)
-#error "a number type header pulled in <ostream>: operator<< belongs in io.hpp"
+#error "a number type or expression header pulled in <ostream>: operator<< belongs in io.hpp"
 #endif
 
 #include "catch.hpp"

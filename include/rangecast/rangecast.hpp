@@ -5,6 +5,7 @@
 // headers one by one to pay for less:
 //   interval.hpp affine.hpp dual.hpp   number types (scalar.hpp: the same API on double)
 //   roots.hpp                          first_root, all_roots
+//   expression.hpp                     parse(): an equation as text, as a callable
 //   scene.hpp raycast.hpp              box, camera, light; render()
 //   surfaces.hpp                       the paper's Table 1
 //   io.hpp                             operator<< for the number types
@@ -12,6 +13,7 @@
 
 #include "affine.hpp"
 #include "dual.hpp"
+#include "expression.hpp"
 #include "interval.hpp"
 #include "io.hpp"
 #include "raycast.hpp"

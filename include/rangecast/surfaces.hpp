@@ -3,9 +3,16 @@
 //
 // Each surface is a small struct: its name (for command lines and files), its
 // Table 1 title and equation as the paper prints it, one generic call
-// operator written exactly as that equation (the expanded "+" rows really
-// expanded, so AA sees their extra correlations), and a scene that frames it.
-// The call operator runs on double, interval, affine and dual alike.
+// operator written as that equation (the expanded "+" rows really expanded,
+// so AA sees their extra correlations), and a scene that frames it. The call
+// operator runs on double, interval, affine and dual alike.
+//
+// Each call operator computes exactly what parse(equation) computes
+// (expression.hpp): what the equation repeats is computed once, in a local,
+// and the operations that make a noise symbol in AA (products, squares,
+// powers) run in the order the equation is read. C++ leaves the order of a
+// + b's operands open, and in AA that order decides which symbols a result
+// keeps; the locals fix it.
 #pragma once
 
 #include <string_view>
@@ -18,9 +25,9 @@
 
 namespace rangecast::surfaces {
 
-namespace detail {
 /// The view every surface uses but for its eye: z up, a light from above
-/// left of the viewer, so the lit side faces the camera.
+/// left of the viewer, so the lit side faces the camera. For boxes of your
+/// own too; eye - target must not be vertical.
 inline scene framed(box bounds, glm::dvec3 eye, double fov_degrees,
                     glm::dvec3 target = glm::dvec3(0.0)) {
   scene s;
@@ -31,16 +38,16 @@ inline scene framed(box bounds, glm::dvec3 eye, double fov_degrees,
   s.sun.direction = glm::normalize(back * 0.8 - right * 0.5 + s.view.up * 0.6);
   return s;
 }
-} // namespace detail
 
 struct sphere {
   static constexpr std::string_view name = "sphere", title = "Sphere";
   static constexpr std::string_view equation = "x^2 + y^2 + z^2 - 1";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return sqr(x) + sqr(y) + sqr(z) - 1.0;
+    const auto x2 = sqr(x), y2 = sqr(y), z2 = sqr(z);
+    return x2 + y2 + z2 - 1.0;
   }
   static scene view() {
-    return detail::framed({glm::dvec3(-1.05), glm::dvec3(1.05)}, {3.0, -4.2, 2.4}, 28.0);
+    return framed({glm::dvec3(-1.05), glm::dvec3(1.05)}, {3.0, -4.2, 2.4}, 28.0);
   }
 };
 
@@ -49,10 +56,11 @@ struct drop {
   static constexpr std::string_view name = "drop", title = "Drop";
   static constexpr std::string_view equation = "4(x^2 + y^2) - (1 + z)(1 - z)^3";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return 4.0 * (sqr(x) + sqr(y)) - (1.0 + z) * pow(1.0 - z, 3);
+    const auto x2 = sqr(x), y2 = sqr(y);
+    return 4.0 * (x2 + y2) - (1.0 + z) * pow(1.0 - z, 3);
   }
   static scene view() {
-    return detail::framed({{-0.7, -0.7, -1.05}, {0.7, 0.7, 1.05}}, {2.6, -3.6, 1.5}, 30.0);
+    return framed({{-0.7, -0.7, -1.05}, {0.7, 0.7, 1.05}}, {2.6, -3.6, 1.5}, 30.0);
   }
 };
 
@@ -61,7 +69,8 @@ struct drop_plus {
   static constexpr std::string_view name = "drop-plus", title = "Drop+";
   static constexpr std::string_view equation = "4x^2 + 4y^2 - 1 + 2z - 2z^3 + z^4";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return 4.0 * sqr(x) + 4.0 * sqr(y) - 1.0 + 2.0 * z - 2.0 * pow(z, 3) + pow(z, 4);
+    const auto x2 = sqr(x), y2 = sqr(y), z3 = pow(z, 3);
+    return 4.0 * x2 + 4.0 * y2 - 1.0 + 2.0 * z - 2.0 * z3 + pow(z, 4);
   }
   static scene view() { return drop::view(); }
 };
@@ -72,10 +81,11 @@ struct torus {
   static constexpr std::string_view name = "torus", title = "Torus";
   static constexpr std::string_view equation = "(x^2 + y^2 + z^2 - 1 - 0.25)^2 - 4(x^2 + y^2)";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return sqr(sqr(x) + sqr(y) + sqr(z) - 1.0 - 0.25) - 4.0 * (sqr(x) + sqr(y));
+    const auto x2 = sqr(x), y2 = sqr(y), rho2 = x2 + y2, z2 = sqr(z);
+    return sqr(rho2 + z2 - 1.0 - 0.25) - 4.0 * rho2;
   }
   static scene view() {
-    return detail::framed({{-2.55, -2.55, -1.55}, {2.55, 2.55, 1.55}}, {5.5, -7.5, 6.0}, 32.0);
+    return framed({{-2.55, -2.55, -1.55}, {2.55, 2.55, 1.55}}, {5.5, -7.5, 6.0}, 32.0);
   }
 };
 
@@ -84,10 +94,11 @@ struct double_torus {
   static constexpr std::string_view name = "double-torus", title = "Double torus";
   static constexpr std::string_view equation = "(4x^2(1 - x^2) - y^2)^2 + z^2 - 0.25";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return sqr(4.0 * sqr(x) * (1.0 - sqr(x)) - sqr(y)) + sqr(z) - 0.25;
+    const auto x2 = sqr(x), lobes = 4.0 * x2 * (1.0 - x2), tube = sqr(lobes - sqr(y));
+    return tube + sqr(z) - 0.25;
   }
   static scene view() {
-    return detail::framed({{-1.1, -1.25, -0.55}, {1.1, 1.25, 0.55}}, {2.2, -4.0, 4.4}, 34.0);
+    return framed({{-1.1, -1.25, -0.55}, {1.1, 1.25, 0.55}}, {2.2, -4.0, 4.4}, 34.0);
   }
 };
 
@@ -97,8 +108,12 @@ struct double_torus_plus {
   static constexpr std::string_view equation =
       "16x^4 - 32x^6 - 8x^2y^2 + 16x^8 + 8x^4y^2 + y^4 + z^2 - 0.25";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return 16.0 * pow(x, 4) - 32.0 * pow(x, 6) - 8.0 * sqr(x) * sqr(y) + 16.0 * pow(x, 8) +
-           8.0 * pow(x, 4) * sqr(y) + pow(y, 4) + sqr(z) - 0.25;
+    const auto x4 = pow(x, 4), x6 = pow(x, 6), x2 = sqr(x), y2 = sqr(y);
+    const auto eight_x2y2 = 8.0 * x2 * y2;
+    const auto x8 = pow(x, 8);
+    const auto eight_x4y2 = 8.0 * x4 * y2;
+    const auto y4 = pow(y, 4);
+    return 16.0 * x4 - 32.0 * x6 - eight_x2y2 + 16.0 * x8 + eight_x4y2 + y4 + sqr(z) - 0.25;
   }
   static scene view() { return double_torus::view(); }
 };
@@ -109,11 +124,11 @@ struct mitchell {
   static constexpr std::string_view equation =
       "4(x^4 + (y^2 + z^2)^2) + 17x^2(y^2 + z^2) - 20(x^2 + y^2 + z^2) + 17";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return 4.0 * (pow(x, 4) + sqr(sqr(y) + sqr(z))) + 17.0 * sqr(x) * (sqr(y) + sqr(z)) -
-           20.0 * (sqr(x) + sqr(y) + sqr(z)) + 17.0;
+    const auto x4 = pow(x, 4), y2 = sqr(y), z2 = sqr(z), r2 = y2 + z2, r4 = sqr(r2), x2 = sqr(x);
+    return 4.0 * (x4 + r4) + 17.0 * x2 * r2 - 20.0 * (x2 + y2 + z2) + 17.0;
   }
   static scene view() {
-    return detail::framed({glm::dvec3(-2.05), glm::dvec3(2.05)}, {5.0, -7.0, 4.5}, 32.0);
+    return framed({glm::dvec3(-2.05), glm::dvec3(2.05)}, {5.0, -7.0, 4.5}, 32.0);
   }
 };
 
@@ -124,11 +139,12 @@ struct six_peak {
   static constexpr std::string_view name = "six-peak", title = "Six-peak";
   static constexpr std::string_view equation = "(3x^2 - y^2)^2 y^2 - (x^2 + y^2)^4 - z";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return sqr(3.0 * sqr(x) - sqr(y)) * sqr(y) - pow(sqr(x) + sqr(y), 4) - z;
+    const auto x2 = sqr(x), y2 = sqr(y), petals = sqr(3.0 * x2 - y2) * y2;
+    return petals - pow(x2 + y2, 4) - z;
   }
   static scene view() {
-    return detail::framed({{-1.0, -1.0, -0.6}, {1.0, 1.0, 0.15}}, {1.9, -2.6, 2.1}, 34.0,
-                          {0.0, 0.0, -0.15});
+    return framed({{-1.0, -1.0, -0.6}, {1.0, 1.0, 0.15}}, {1.9, -2.6, 2.1}, 34.0,
+                  {0.0, 0.0, -0.15});
   }
 };
 
@@ -140,10 +156,12 @@ struct steiner {
   static constexpr std::string_view name = "steiner", title = "Steiner";
   static constexpr std::string_view equation = "x^2y^2 + y^2z^2 + z^2x^2 + xyz";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
-    return sqr(x) * sqr(y) + sqr(y) * sqr(z) + sqr(z) * sqr(x) + x * y * z;
+    const auto x2 = sqr(x), y2 = sqr(y), x2y2 = x2 * y2, z2 = sqr(z), y2z2 = y2 * z2,
+               z2x2 = z2 * x2;
+    return x2y2 + y2z2 + z2x2 + x * y * z;
   }
   static scene view() {
-    return detail::framed({glm::dvec3(-0.8), glm::dvec3(0.8)}, {2.0, -2.7, 1.8}, 34.0);
+    return framed({glm::dvec3(-0.8), glm::dvec3(0.8)}, {2.0, -2.7, 1.8}, 34.0);
   }
 };
 

@@ -1,0 +1,379 @@
+// Tests for rangecast/expression.hpp, the parser and the tape: the grammar
+// (precedence, associativity, implicit multiplication, numbers, names),
+// every error message with its column, sharing and folding as counted
+// instructions, to_string read back, the limits that keep any input from
+// exhausting the stack, every number type, and the tape in the root finders.
+#include "catch.hpp"
+
+#include <rangecast/affine.hpp>
+#include <rangecast/dual.hpp>
+#include <rangecast/expression.hpp>
+#include <rangecast/interval.hpp>
+#include <rangecast/raycast.hpp>
+#include <rangecast/roots.hpp>
+#include <rangecast/surfaces.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace rangecast;
+
+namespace {
+
+using iv = interval<double>;
+
+double at(const std::string& equation, double x, double y, double z) {
+  return parse(equation)(x, y, z);
+}
+
+/// The message parse() throws for text, or "" if it parses.
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const parse_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Both tapes give the same bits on double and the same range on interval.
+bool same_results(const expression& a, const expression& b, double x, double y, double z) {
+  const double u = a(x, y, z), v = b(x, y, z);
+  const iv i = a(iv(x - 0.5, x), iv(y, y + 0.25), iv(z)),
+           j = b(iv(x - 0.5, x), iv(y, y + 0.25), iv(z));
+  return (u == v || (std::isnan(u) && std::isnan(v))) && std::signbit(u) == std::signbit(v) &&
+         i.lower() == j.lower() && i.upper() == j.upper();
+}
+
+} // namespace
+
+TEST_CASE("precedence and associativity as in mathematics", "[expression][grammar]") {
+  CHECK(at("-x^2", 3, 0, 0) == -9);
+  CHECK(at("2^3^2", 0, 0, 0) == 512);
+  CHECK(at("(2^3)^2", 0, 0, 0) == 64);
+  CHECK(at("x^-1", 4, 0, 0) == 0.25);
+  CHECK(at("2^-1x", 6, 0, 0) == 3);
+  CHECK(at("x - y - z", 1, 2, 3) == -4);
+  CHECK(at("x/y/z", 8, 2, 2) == 2);
+  CHECK(at("x/y*z", 8, 2, 2) == 8);
+  CHECK(at("x + y*z", 1, 2, 3) == 7);
+  CHECK(at("-x*y", 2, 3, 0) == -6);
+  CHECK(at("x*-y", 2, 3, 0) == -6);
+  CHECK(at("x - -y", 2, 3, 0) == 5);
+  CHECK(at("--x", 2, 0, 0) == 2);
+  CHECK(at("+x", 2, 0, 0) == 2);
+  CHECK(at("-2^2", 0, 0, 0) == -4);
+  CHECK(at("(-2)^2", 0, 0, 0) == 4);
+  CHECK(at("x^2^2", 2, 0, 0) == 16);
+}
+
+TEST_CASE("implicit multiplication, as Table 1 writes it", "[expression][grammar]") {
+  const double x = 0.7, y = -1.3, z = 0.4;
+  CHECK(at("4x^2", x, y, z) == 4 * x * x);
+  CHECK(at("2(x + y)", x, y, z) == 2 * (x + y));
+  CHECK(at("(x + 1)(x - 1)", x, y, z) == (x + 1) * (x - 1));
+  CHECK(at("xyz", x, y, z) == x * y * z);
+  CHECK(at("zyx", x, y, z) == z * y * x);
+  CHECK(at("x^2y^2", x, y, z) == (x * x) * (y * y));
+  CHECK(at("(3x^2 - y^2)^2 y^2", x, y, z) == sqr(3 * (x * x) - y * y) * (y * y));
+  CHECK(at("2 sin(x) cos(y)", x, y, z) == 2 * std::sin(x) * std::cos(y));
+  CHECK(at("sin(x)cos(y)", x, y, z) == std::sin(x) * std::cos(y));
+  CHECK(at("x(y + 1)", x, y, z) == x * (y + 1));
+  CHECK(at("2pi x", x, y, z) == 2 * std::numbers::pi * x);
+  CHECK(at("2e", x, y, z) == 2 * std::numbers::e);
+  CHECK(at("x y", x, y, z) == x * y);
+  CHECK(at("2x - 3y", x, y, z) == 2 * x - 3 * y);
+  CHECK(at("x -2", x, y, z) == x - 2);
+}
+
+TEST_CASE("numbers, names and functions", "[expression][grammar]") {
+  CHECK(at("1.5e-3", 0, 0, 0) == 1.5e-3);
+  CHECK(at(".5 + 5.", 0, 0, 0) == 5.5);
+  CHECK(at("1E3 + 2e+1", 0, 0, 0) == 1020);
+  CHECK(at("0.1", 0, 0, 0) == 0.1);
+  CHECK(at("pi", 0, 0, 0) == std::numbers::pi);
+  CHECK(at("e", 0, 0, 0) == std::numbers::e);
+  CHECK(at("2e3x", 1, 0, 0) == 2000);
+  CHECK(at(" \t x \n+\r y ", 1, 2, 0) == 3);
+  const double x = 0.8, y = -0.3;
+  CHECK(at("sqr(x)", x, y, 0) == x * x);
+  CHECK(at("sqrt(x)", x, y, 0) == std::sqrt(x));
+  CHECK(at("exp(y)", x, y, 0) == std::exp(y));
+  CHECK(at("log(x)", x, y, 0) == std::log(x));
+  CHECK(at("sin(y)", x, y, 0) == std::sin(y));
+  CHECK(at("cos(y)", x, y, 0) == std::cos(y));
+  CHECK(at("abs(y)", x, y, 0) == 0.3);
+  CHECK(at("min(x, y)", x, y, 0) == y);
+  CHECK(at("max(x, y)", x, y, 0) == x);
+  CHECK(at("min(x, y, -1, z)", x, y, 0) == -1);
+  CHECK(at("max(x, 2)", x, y, 0) == 2);
+  CHECK(at("pow(x, 3)", x, y, 0) == rangecast::pow(x, 3));
+  CHECK(at("pow(x, -2)", x, y, 0) == rangecast::pow(x, -2));
+  CHECK(at("x^0", 0, 0, 0) == 1);
+  CHECK(std::isnan(at("sqrt(x)", -1, 0, 0)));
+  // The same tape, however the power is spelled.
+  CHECK(to_string(parse("pow(x, 2) + sqr(x) + x^2")) == "x^2 + x^2 + x^2");
+  CHECK(parse("pow(x, 2) + sqr(x) + x^2").operations() == 3);
+  CHECK(to_string(parse("pow(x, 3)")) == "x^3");
+}
+
+TEST_CASE("every error names the problem and its column", "[expression][errors]") {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sine(x)", "unknown function 'sine' at column 1"},
+      {"x + y^2 )", "unbalanced ')' at column 9"},
+      {"x + y +", "expected an expression after '+' at column 7"},
+      {"", "expected an expression at column 1"},
+      {"   ", "expected an expression at column 4"},
+      {")", "unbalanced ')' at column 1"},
+      {"(x + y", "unbalanced '(' at column 1"},
+      {"x * (y + (z)", "unbalanced '(' at column 5"},
+      {"sin(x", "unbalanced '(' at column 4"},
+      {"x + ()", "expected an expression after '(' at column 5"},
+      {"sin()", "expected an expression after '(' at column 4"},
+      {"min(x,)", "expected an expression after ',' at column 6"},
+      {"x * * y", "expected an expression after '*' at column 3"},
+      {"x^", "expected an expression after '^' at column 2"},
+      {"-", "expected an expression after '-' at column 1"},
+      {"x, y", "unexpected ',' at column 2"},
+      {"w + 1", "unknown name 'w' (the variables are x, y and z) at column 1"},
+      {"x2", "unknown name 'x2' (the variables are x, y and z) at column 1"},
+      {"2 + xw", "unknown name 'xw' (the variables are x, y and z) at column 5"},
+      {"X", "unknown name 'X' (the variables are x, y and z) at column 1"},
+      {"sinus (x)", "unknown function 'sinus' at column 1"},
+      {"sin x", "expected '(' after 'sin' at column 1"},
+      {"x^0.5", "the exponent 0.5 of '^' is not an integer at column 2"},
+      {"x^y", "the exponent of '^' must be a constant integer at column 2"},
+      {"e^x", "the exponent of '^' must be a constant integer (for e^x write exp(x)) at column 2"},
+      {"x^1e10", "the exponent 1e+10 of '^' is out of range at column 2"},
+      {"pow(x, 1.5)", "the exponent 1.5 of 'pow' is not an integer at column 1"},
+      {"pow(x)", "'pow' takes 2 arguments, not 1 at column 1"},
+      {"sqrt(x, y)", "'sqrt' takes 1 argument, not 2 at column 1"},
+      {"max(x)", "'max' takes 2 or more arguments, not 1 at column 1"},
+      {"1/2x", "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4"},
+      {"x 2", "expected an operator before '2' at column 3"},
+      {"(x + 1)2", "expected an operator before '2' at column 8"},
+      {"1.5.5", "expected an operator before '.5' at column 4"},
+      {"1e999 + x", "number '1e999' is out of range at column 1"},
+      {"1e-999", "number '1e-999' is out of range at column 1"},
+      {"x # y", "unexpected character '#' at column 3"},
+      {"x \x01", "unexpected byte 0x01 at column 3"},
+      {"x \xc3\xa9", "unexpected byte 0xc3 at column 3"},
+      {"x + 1/0", "'1/0' is not finite at column 5"},
+      {"log(0) + x", "'log(0)' is not finite at column 1"},
+      {"sqrt(-1)", "'sqrt(-1)' is not a number at column 1"},
+      {"2^2000", "'2^2000' is not finite at column 1"},
+  };
+  for (const auto& [text, message] : cases) {
+    INFO("[" << text << "]");
+    CHECK(error_of(text) == message);
+  }
+  // parse_error is a std::invalid_argument that knows its column.
+  try {
+    parse("x + y +");
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const auto* p = dynamic_cast<const parse_error*>(&e);
+    REQUIRE(p != nullptr);
+    CHECK(p->column() == 7);
+  }
+}
+
+TEST_CASE("nesting is bounded, length is not", "[expression][limits]") {
+  const auto nested = [](int depth) {
+    return std::string(std::size_t(depth), '(') + "x" + std::string(std::size_t(depth), ')');
+  };
+  CHECK(at(nested(200), 3, 0, 0) == 3);
+  CHECK(error_of(nested(201)) == "nesting deeper than 200 levels at column 201");
+  CHECK(error_of(nested(100000)).find("nesting deeper than 200 levels") == 0);
+  CHECK(error_of(std::string(100000, '-') + "x").find("nesting deeper") == 0);
+  CHECK(error_of(std::string(100000, 'x') + "^").find("expected an expression after '^'") == 0);
+  std::string chain = "2";
+  for (int k = 0; k < 300; ++k)
+    chain += "^1";
+  CHECK(error_of(chain).find("nesting deeper") == 0);
+
+  // A long sum is a deep tree but no deep recursion: it parses, prints and runs.
+  std::string sum = "x";
+  for (int k = 0; k < 100000; ++k)
+    sum += " + x";
+  const expression e = parse(sum);
+  CHECK(e.operations() == 100000);
+  CHECK(e.slots() == 3); // x and the running sum, in the unused y's and z's slots
+  CHECK(e(1.0, 0.0, 0.0) == 100001);
+  CHECK(to_string(e) == sum);
+
+  // xyz...: one multiplication per letter.
+  const expression product = parse(std::string(3000, 'x'));
+  CHECK(product.operations() == 2999);
+  CHECK(product(1.0, 0.0, 0.0) == 1);
+}
+
+TEST_CASE("shared subexpressions are computed once, constants folded", "[expression][tape]") {
+  // Torus: x^2, y^2 and x^2 + y^2 once each: sqr sqr add sqr add sub sub sqr mul sub.
+  CHECK(parse(surfaces::torus::equation).operations() == 10);
+  CHECK(parse("x^2 + x^2").operations() == 2);
+  // As written: y*x is not x*y (their rounding may differ in AA).
+  CHECK(parse("x*y + y*x").operations() == 3);
+  CHECK(parse("sin(x) + sin(x) + sin(y)").operations() == 4);
+  // Folding only where every operand is constant; never reassociated.
+  CHECK(parse("2*3*x").operations() == 1);
+  CHECK(to_string(parse("2*3*x")) == "6*x");
+  CHECK(parse("x*2*3").operations() == 2);
+  CHECK(parse("x - 1 - 0.25").operations() == 2);
+  CHECK(to_string(parse("x - 1 - 0.25")) == "x - 1 - 0.25");
+  CHECK(to_string(parse("sqrt(4)x + 2^-2")) == "2*x + 0.25");
+  CHECK(to_string(parse("(1 + 2)(x + 1/4)")) == "3*(x + 0.25)");
+  // An equation may be a constant, or an input.
+  CHECK(parse("1 + 2").operations() == 1);
+  CHECK(at("1 + 2", 5, 5, 5) == 3);
+  CHECK(parse("y").operations() == 0);
+  CHECK(at("y", 1, 2, 3) == 2);
+  // Constants mix with numbers: c*x, x - c, c/x, not x*[c, c].
+  CHECK(to_string(parse("x*4 + 1 - y + 2/z - z/2")) == "4*x + 1 - y + 2/z - z/2");
+}
+
+TEST_CASE("to_string reads back as the same tape", "[expression][to_string]") {
+  const std::vector<std::string> equations{
+      "x^2 + y^2 + z^2 - 1",
+      "-(x*y) - -x*y",
+      "x - (y - z) + (x + (y + z))",
+      "x/(y*z) + x*(y/z) - x/y*z",
+      "(-x)^3 + (x^2)^3 + -x^2 + (x + 1)^-2",
+      "min(x, -2) + max(-y, 3, z) - 1/x",
+      "4*-x + 4*(-x) + x/-4 + (-4)*x",
+      "-0*x + 0*y + x - 0",
+      "sqrt(abs(x)) exp(-y) log(1 + z^2) sin(x)cos(y)",
+      "1e-300x + 1.7976931348623157e308 y + 5e-324",
+      "0.1 + x*0.2 - 0.3",
+      "-1",
+      "z",
+      "x - 1 - -1 - (-1)",
+  };
+  for (const std::string& text : equations) {
+    const expression e = parse(text);
+    const std::string s = to_string(e);
+    INFO(text << " -> " << s);
+    const expression back = parse(s);
+    CHECK(to_string(back) == s);
+    CHECK(back.operations() == e.operations());
+    for (const double x : {-1.5, 0.25, 2.0})
+      CHECK(same_results(e, back, x, 0.75 - x, x * x));
+  }
+  surfaces::for_each([](auto surface) {
+    const expression e = parse(surface.equation);
+    CHECK(to_string(parse(to_string(e))) == to_string(e));
+  });
+}
+
+TEST_CASE("Table 1 parses to its catalog call operator", "[expression][table1]") {
+  surfaces::for_each([](auto surface) {
+    INFO(surface.name);
+    const expression h = parse(surface.equation);
+    const box b = surface.view().bounds;
+    for (int k = 0; k < 50; ++k) {
+      const double u = (k % 7) / 6.0, v = (k % 5) / 4.0, w = (k % 3) / 2.0;
+      const double x = b.lo.x + u * (b.hi.x - b.lo.x), y = b.lo.y + v * (b.hi.y - b.lo.y),
+                   z = b.lo.z + w * (b.hi.z - b.lo.z);
+      CHECK(h(x, y, z) == surface(x, y, z));
+      const iv ix(x, x + 0.01), iy(y - 0.02, y), iz(z);
+      CHECK(h(ix, iy, iz) == surface(ix, iy, iz));
+      const auto dx = dual<double>::variable(x);
+      CHECK(h(dx, dual<double>(y), dual<double>(z)).derivative() ==
+            surface(dx, dual<double>(y), dual<double>(z)).derivative());
+    }
+  });
+}
+
+TEST_CASE("one tape runs on every number type", "[expression][types]") {
+  const expression h = parse("x^3 - 2xy + sin(z) / (1 + z^2) + min(x, y)");
+  const auto f = [](const auto& x, const auto& y, const auto& z) {
+    return pow(x, 3) - 2.0 * x * y + sin(z) / (1.0 + sqr(z)) + min(x, y);
+  };
+  const double x = 0.6, y = -0.4, z = 1.1;
+  CHECK(h(x, y, z) == f(x, y, z));
+  CHECK(h(float(x), float(y), float(z)) == Approx(f(x, y, z)).epsilon(1e-5));
+  using fi = interval<float>;
+  const fi r = h(fi(float(x)), fi(float(y)), fi(float(z)));
+  const double at_floats = f(double(float(x)), double(float(y)), double(float(z)));
+  CHECK(r.lower() <= at_floats);
+  CHECK(at_floats <= r.upper());
+  using aa = affine<double, 8>;
+  const iv range = to_interval(h(aa(iv(x, x + 0.1)), aa(iv(y)), aa(iv(z - 0.1, z))));
+  CHECK(contains(range, f(x + 0.05, y, z - 0.05)));
+  using dd = dual<double>;
+  CHECK(h(dd::variable(x), dd(y), dd(z)).derivative() ==
+        f(dd::variable(x), dd(y), dd(z)).derivative());
+  using di = dual<iv>;
+  const di g = h(di::variable(iv(x)), di(iv(y)), di(iv(z)));
+  CHECK(contains(to_interval(g.derivative()), 3 * x * x - 2 * y)); // min(x, y) is y
+  using da = dual<affine<double, 4>>;
+  const da ga = h(da::variable(affine<double, 4>(iv(x))), da(affine<double, 4>(iv(y))),
+                  da(affine<double, 4>(iv(z))));
+  CHECK(contains(to_interval(ga.derivative()), 3 * x * x - 2 * y));
+
+  STATIC_REQUIRE(tape_number<double>);
+  STATIC_REQUIRE(tape_number<float>);
+  STATIC_REQUIRE(tape_number<fi>);
+  STATIC_REQUIRE(tape_number<affine<double, 1, rounding::none, approx::min_range>>);
+  STATIC_REQUIRE(tape_number<dual<dual<double>>>);
+  STATIC_REQUIRE_FALSE(tape_number<int>);
+  STATIC_REQUIRE_FALSE(std::invocable<const expression&, int, int, int>);
+}
+
+TEST_CASE("a tape is a surface and, on a ray, a root function", "[expression][concepts]") {
+  STATIC_REQUIRE(implicit_surface<expression, interval<double>>);
+  STATIC_REQUIRE(implicit_surface<expression, interval<double, rounding::none>>);
+  STATIC_REQUIRE(implicit_surface<expression, affine<double, 16>>);
+  STATIC_REQUIRE(implicit_surface<expression, affine<double, 1>>);
+  STATIC_REQUIRE(root_function<along_ray<expression>, interval<double>>);
+  STATIC_REQUIRE(root_function<along_ray<expression>, affine<double, 1>>);
+  STATIC_REQUIRE(root_function<along_ray<expression>, affine<double, 16, rounding::none>>);
+
+  // The sphere along the x axis from x = -3: roots at t = 2 and t = 4.
+  const expression h = parse("x^2 + y^2 + z^2 - 1");
+  const along_ray<expression> f{h, {-3.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+  for (const root_method m :
+       {root_method::pure, root_method::hybrid_brent, root_method::hybrid_newton}) {
+    INFO(to_string(m));
+    const root_options o{.tolerance = 1e-10, .method = m};
+    const auto first = first_root<interval<double>>(f, 0.0, 10.0, o);
+    REQUIRE(first.root);
+    CHECK(first.root->t == Approx(2).margin(1e-9));
+    const auto all = all_roots(f, 0.0, 10.0, o);
+    REQUIRE(all.roots.size() == 2);
+    CHECK(all.roots[1].t == Approx(4).margin(1e-9));
+    CHECK(all.roots[1].status == root_status::verified);
+  }
+}
+
+TEST_CASE("evaluation keeps its slots on the stack, beyond them on the heap",
+          "[expression][slots]") {
+  // Table 1 fits every number type's inline slots: no allocation per call.
+  surfaces::for_each([](auto surface) {
+    const std::size_t n = parse(surface.equation).slots();
+    INFO(surface.name << ": " << n << " slots");
+    CHECK(n <= detail::tape_slots<double>::inline_capacity);
+    CHECK(n <= detail::tape_slots<iv>::inline_capacity);
+    CHECK(n <= detail::tape_slots<affine<double, 16>>::inline_capacity);
+    CHECK(n <= detail::tape_slots<dual<affine<double, 16>>>::inline_capacity);
+  });
+  // 600 powers alive at once, all multiplied at the end: the heap path.
+  std::string sum = "x", product = "x";
+  for (int k = 2; k <= 600; ++k) {
+    sum += " + x^" + std::to_string(k);
+    product += " x^" + std::to_string(k);
+  }
+  const expression h = parse(sum + " + " + product);
+  CHECK(h.slots() > detail::tape_slots<iv>::inline_capacity);
+  const double x = 0.999;
+  double expected = 0, prod = 1;
+  for (int k = 1; k <= 600; ++k) {
+    expected += rangecast::pow(x, k);
+    prod *= rangecast::pow(x, k);
+  }
+  CHECK(h(x, 0.0, 0.0) == Approx(expected + prod).epsilon(1e-12));
+  CHECK(contains(h(iv(x), iv(0.0), iv(0.0)), h(x, 0.0, 0.0)));
+}
