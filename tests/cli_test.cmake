@@ -275,7 +275,7 @@ execute_process(COMMAND "${RENDER}" --equation "x^4 + y^4 + z^4 - (x^2 + y^2 + z
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
   fail("equation run: exit status ${rc}, stderr [${err}]")
 endif()
-if(NOT out MATCHES "^equation +aa +pure +32x32 .*hits +[1-9][0-9]* .*\n  box -1\\.2,-1\\.2,-1\\.2,1\\.2,1\\.2,1\\.2 \\(searched; --box sets it\\), eye [-0-9.,]+, target 0,0,0, fov 32\n$")
+if(NOT out MATCHES "^equation +raa +pure +beams +32x32 .*hits +[1-9][0-9]* .*\n  box -1\\.2,-1\\.2,-1\\.2,1\\.2,1\\.2,1\\.2 \\(searched; --box sets it\\), eye [-0-9.,]+, target 0,0,0, fov 32\n$")
   fail("equation run: unexpected summary: [${out}]")
 endif()
 files_in_work(left tmp tmp/e.png tmp/eh.png tmp/ed.exr)

@@ -67,9 +67,12 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
             CHECK(s.g_evaluations == 0);
             CHECK(s.point_evaluations == 0);
           } else {
-            // One G and two or three signs per candidate verified.
+            // One G and two or three signs per candidate verified; a root
+            // that an outward-rounded form proves by its own signs costs
+            // the G (uniqueness) and no sign.
             CHECK(s.g_evaluations >= 1);
-            CHECK(2 * s.g_evaluations <= s.point_evaluations);
+            if (!affine_form<X> || !X::rounding_type::encloses)
+              CHECK(2 * s.g_evaluations <= s.point_evaluations);
             CHECK(s.point_evaluations <= 3 * s.g_evaluations);
           }
         } else {

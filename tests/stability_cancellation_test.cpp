@@ -134,6 +134,9 @@ TEST_CASE(cancellation::id, "[stability]") {
     render_options base;
     base.width = base.height = cancellation::size;
     base.threads = 2;
+    // The per-ray search, the paper's: its roundings are what this studies
+    // (raycast_beam_test holds the tile pass to per-ray's answers).
+    base.beams = false;
     std::size_t lost_by_none = 0, signs_lost = 0;
     const auto run = [&](const auto& h, const auto& reference, bool expanded) {
       for (const double relative : cancellation::tolerances) {

@@ -311,8 +311,18 @@ private:
       std::tie(r.uc, r.ur) = center_radius(r.u.lower(), r.u.upper());
       std::tie(r.vc, r.vr) = center_radius(r.v.lower(), r.v.upper());
       const B bu(r.uc, r.ur, r.eu), bv(r.vc, r.vr, r.ev);
+      // GCC cannot see that a one-symbol form's loops read its one term only
+      // (-Wmaybe-uninitialized on the unset ones); the terms are left unset
+      // on purpose, since zeroing N of them per form would cost every op.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
       for (int a = 0; a < 3; ++a)
         r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + B(I(-r.slack, r.slack));
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
     }
     return r;
   }

@@ -474,8 +474,8 @@ public:
       if (small || !(lo < m && m < hi)) {
         // The form itself may prove a root in the piece it was evaluated on,
         // which narrowing showed to hold no root outside [lo, hi]: no sign
-        // test needed.
-        if constexpr (affine_form<X>) {
+        // test needed. Only a form rounded outward proves anything.
+        if constexpr (affine_form<X> && X::rounding_type::encloses) {
           if (opt_.verify && continuous) {
             const auto [m0, r0] = center_radius(piece_lo, piece_hi);
             if (proves_sign_change(fx, t_symbol, m0, r0, piece_lo, piece_hi))
