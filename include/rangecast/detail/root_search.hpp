@@ -398,16 +398,20 @@ bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::valu
                         typename X::value_type radius, typename X::value_type lo,
                         typename X::value_type hi) {
   using T = typename X::value_type;
-  using I = interval<T, rounding::outward>;
+  using out = rounding::outward;
   constexpr T inf = std::numeric_limits<T>::infinity();
   const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
   if (!(radius > 0 && std::abs(f0) < inf && std::abs(f1) < inf && r < inf)) return false;
-  const auto at = [&](T t) {
-    const I e = intersect((I(t) - I(m)) / I(radius), I(-1, 1));
-    return I(f0) + I(f1) * e + I(-r, r);
-  };
-  const I at_lo = at(lo), at_hi = at(hi);
-  return (at_lo.upper() < 0 && at_hi.lower() > 0) || (at_lo.lower() > 0 && at_hi.upper() < 0);
+  // radius >= m - lo and hi - m, so e(lo) lies in [-1, a] and e(hi) in
+  // [b, 1], with a and b a rounding away from -1 and 1.
+  const T a = std::max(T(-1), out::up(out::up(lo - m) / radius));
+  const T b = std::min(T(1), out::down(out::down(hi - m) / radius));
+  // f1 e over those, as [lo, hi] products (each end rounded outward).
+  const T lo_a = f1 >= 0 ? -f1 : out::down(f1 * a), lo_b = f1 >= 0 ? out::up(f1 * a) : -f1;
+  const T hi_a = f1 >= 0 ? out::down(f1 * b) : f1, hi_b = f1 >= 0 ? f1 : out::up(f1 * b);
+  const T at_lo_min = out::down(out::down(f0 + lo_a) - r), at_lo_max = out::up(out::up(f0 + lo_b) + r);
+  const T at_hi_min = out::down(out::down(f0 + hi_a) - r), at_hi_max = out::up(out::up(f0 + hi_b) + r);
+  return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
 }
 
 /// The iterative search shared by first_root and all_roots.
