@@ -8,6 +8,7 @@ rangecast_find(CLI11)
 rangecast_find(Threads)
 rangecast_find(OpenImageIO)
 include(${PROJECT_SOURCE_DIR}/cmake/mend-openimageio.cmake)
+rangecast_catalog()
 
 # The flags the binary was built with, printed beside its timings.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" rangecast_build_type)
@@ -27,7 +28,7 @@ target_compile_definitions(rangecast_bench_arith PRIVATE
 add_executable(rangecast_bench_speed speed.cpp)
 set_target_properties(rangecast_bench_speed PROPERTIES OUTPUT_NAME speed)
 target_link_libraries(rangecast_bench_speed PRIVATE
-  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+  rangecast_catalog rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_speed PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
@@ -46,6 +47,7 @@ if(RANGECAST_HAVE_X86_64_V3)
   foreach(bench arith speed)
     set_target_properties(rangecast_bench_${bench}_native PROPERTIES OUTPUT_NAME ${bench}-native)
     target_compile_options(rangecast_bench_${bench}_native PRIVATE -march=x86-64-v3)
+    target_compile_definitions(rangecast_bench_${bench}_native PRIVATE RANGECAST_BENCH_NATIVE)
     target_compile_definitions(rangecast_bench_${bench}_native PRIVATE
       "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags} -march=x86-64-v3\"")
   endforeach()
@@ -55,7 +57,7 @@ endif()
 add_executable(rangecast_bench_tables tables.cpp)
 set_target_properties(rangecast_bench_tables PROPERTIES OUTPUT_NAME tables)
 target_link_libraries(rangecast_bench_tables PRIVATE
-  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+  rangecast_catalog rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_tables PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
@@ -63,7 +65,7 @@ target_compile_definitions(rangecast_bench_tables PRIVATE
 add_executable(rangecast_bench_accuracy accuracy.cpp)
 set_target_properties(rangecast_bench_accuracy PROPERTIES OUTPUT_NAME accuracy)
 target_link_libraries(rangecast_bench_accuracy PRIVATE
-  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+  rangecast_catalog rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_accuracy PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 

@@ -25,6 +25,7 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include "catalog_render.hpp"
 #include "machine.hpp"
 #include "measure.hpp"
 
@@ -216,7 +217,8 @@ int main(int argc, char** argv) {
     base.threads = threads;
     render_options reference_options = reference_config.applied_to(base);
     reference_options.tolerance = reference_tolerance;
-    const frame reference = render<rounding::outward>(surface, view, reference_options);
+    const frame reference =
+        examples::render_catalog(surface.name, reference_options, rounding_mode::outward);
     const auto reference_unverified =
         std::count_if(reference.status.begin(), reference.status.end(),
                       [](pixel_status s) { return !proven(s); });
@@ -229,7 +231,7 @@ int main(int argc, char** argv) {
       for (cell& x : cells) {
         render_options o = configs[x.config].applied_to(base);
         o.tolerance = x.tolerance;
-        const frame f = render<rounding::outward>(surface, view, o);
+        const frame f = examples::render_catalog(surface.name, o, rounding_mode::outward);
         if (rep >= 0) {
           x.ms.push_back(f.totals.seconds * 1e3);
           continue;

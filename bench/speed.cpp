@@ -24,6 +24,9 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#ifndef RANGECAST_BENCH_NATIVE
+#include "catalog_render.hpp"
+#endif
 #include "agreement.hpp"
 #include "machine.hpp"
 #include "measure.hpp"
@@ -113,7 +116,12 @@ int main(int argc, char** argv) {
         render_options o;
         o.width = o.height = size;
         o.threads = threads;
+#ifdef RANGECAST_BENCH_NATIVE // built for x86-64-v3: its own ray casters
         frames.push_back(render<rounding::outward>(surface, view, configs[c].applied_to(o)));
+#else // the casters the renderer uses, compiled once (rangecast_catalog)
+        frames.push_back(examples::render_catalog(surface.name, configs[c].applied_to(o),
+                                                  rounding_mode::outward));
+#endif
         const frame& f = frames.back();
         if (round >= 0) times[c].push_back(f.totals.seconds * 1e3);
         r.evals_per_px[c] = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);

@@ -24,6 +24,7 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include "catalog_render.hpp"
 #include "machine.hpp"
 #include "measure.hpp"
 
@@ -485,7 +486,6 @@ int main(int argc, char** argv) {
     std::vector<measured> results;
     surfaces::for_each([&](auto surface) {
       std::cerr << "tables: " << size << "x" << size << ' ' << surface.title << "...\n";
-      const scene view = surface.view();
       measured m;
       m.title = std::string(surface.title);
       std::vector<std::vector<double>> times(configs.size());
@@ -499,7 +499,8 @@ int main(int argc, char** argv) {
           o.threads = threads;
           o.verify = false;
           o.domain = box_domain ? ray_domain::box : ray_domain::far_plane;
-          const frame f = render<rounding::outward>(surface, view, configs[c].applied_to(o));
+          const frame f = examples::render_catalog(surface.name, configs[c].applied_to(o),
+                                                   rounding_mode::outward);
           if (rep >= 0) times[c].push_back(f.totals.seconds * 1e3);
           m.evals_per_px[c] = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);
           m.points[c] = f.totals.stats.point_evaluations;

@@ -36,3 +36,19 @@ macro(rangecast_find package)
     endif()
   endif()
 endmacro()
+
+# rangecast_catalog: the Table 1 ray casters (every surface, arithmetic and
+# rounding; examples/catalog_render.hpp), compiled once, one arithmetic per
+# translation unit, for whichever of the renderer, the benchmarks and the
+# tests is built: each would otherwise compile the same casters again.
+function(rangecast_catalog)
+  if(TARGET rangecast_catalog)
+    return()
+  endif()
+  add_library(rangecast_catalog STATIC
+    ${PROJECT_SOURCE_DIR}/examples/catalog_render_ia.cpp
+    ${PROJECT_SOURCE_DIR}/examples/catalog_render_aa.cpp
+    ${PROJECT_SOURCE_DIR}/examples/catalog_render_raa.cpp)
+  target_include_directories(rangecast_catalog PUBLIC ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(rangecast_catalog PUBLIC rangecast::raycast PRIVATE rangecast_warnings)
+endfunction()

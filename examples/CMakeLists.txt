@@ -12,9 +12,9 @@ target_link_libraries(dependency PRIVATE rangecast::rangecast rangecast_warnings
 # files. Its ray casters are compiled one arithmetic per translation unit for
 # the catalog (catalog_render.hpp) and in one of their own for equations
 # (equation_render.hpp).
-add_executable(rangecast-render render.cpp catalog_render_ia.cpp catalog_render_aa.cpp
-  catalog_render_raa.cpp equation_render.cpp)
-target_link_libraries(rangecast-render PRIVATE rangecast::raycast rangecast_warnings
+rangecast_catalog()
+add_executable(rangecast-render render.cpp equation_render.cpp)
+target_link_libraries(rangecast-render PRIVATE rangecast_catalog rangecast_warnings
   OpenImageIO::OpenImageIO CLI11::CLI11 Threads::Threads)
 # OPTIONAL: installing the library must not need the renderer built first.
 install(TARGETS rangecast-render OPTIONAL)

@@ -1,7 +1,9 @@
 // examples/catalog_render.hpp: a Table 1 surface rendered by name, with the
 // arithmetic chosen at run time, compiled in one translation unit per
 // arithmetic (catalog_render_ia.cpp, _aa, _raa) so that the renderer builds
-// in parallel and no unit holds all eighteen ray casters of a rounding.
+// in parallel and no unit holds all eighteen ray casters of a rounding. The
+// build compiles them once (the rangecast_catalog library) for the renderer,
+// the benchmarks and the tests.
 #pragma once
 
 #include <stdexcept>
@@ -43,6 +45,13 @@ inline frame render_catalog(std::string_view name, const render_options& o) {
     break;
   }
   return render_catalog_as<arithmetic::raa>(name, o);
+}
+
+/// The same under rounding r, whatever o.rounding says (the benchmarks and
+/// tests render under outward rounding).
+inline frame render_catalog(std::string_view name, render_options o, rounding_mode r) {
+  o.rounding = r;
+  return render_catalog(name, o);
 }
 
 } // namespace rangecast::examples

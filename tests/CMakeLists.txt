@@ -71,6 +71,11 @@ endforeach()
 
 add_executable(rangecast_tests ${rangecast_test_sources})
 target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)
+# The catalog and beam tests render with the renderer's own ray casters.
+if(NOT RANGECAST_TEST_SCOPE STREQUAL "numbers")
+  rangecast_catalog()
+  target_link_libraries(rangecast_tests PRIVATE rangecast_catalog)
+endif()
 # The tests check what the code computes, not how fast: -O2 builds them in
 # three quarters of -O3's time (the benchmarks keep -O3).
 target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -7,25 +7,28 @@
 #include "catch.hpp"
 
 #include "agreement.hpp"
+#include "catalog_render.hpp"
 #include "raycast_support.hpp"
 
 namespace {
 
 using bench::agreement;
 
-template <class X, class S>
-void check_agreement(const S& surface, int size, const char* arith) {
+// The catalog's ray casters (rangecast_catalog), the renderer's own.
+template <class S>
+void check_agreement(const S& surface, int size, arithmetic arith) {
   const scene view = surface.view();
   render_options o;
   o.width = o.height = size;
   o.threads = 2;
+  o.arith = arith;
   o.beams = false;
-  const frame ray = render<X>(surface, view, o);
+  const frame ray = examples::render_catalog(surface.name, o, rounding_mode::outward);
   o.beams = true;
-  const frame beam = render<X>(surface, view, o);
+  const frame beam = examples::render_catalog(surface.name, o, rounding_mode::outward);
   check_frame(beam, view, o);
   const agreement a = bench::compare_frames(ray, beam, o.tolerance * view.bounds.diagonal());
-  INFO(surface.name << ", " << arith << ", " << size << "x" << size << ": "
+  INFO(surface.name << ", " << to_string(arith) << ", " << size << "x" << size << ": "
                     << ray.totals.inclusion_evaluations() << " evaluations per-ray, "
                     << beam.totals.inclusion_evaluations() << " with beams; " << a.proven_both
                     << " pixels proven by both, " << a.unproven.size()
@@ -39,24 +42,23 @@ void check_agreement(const S& surface, int size, const char* arith) {
   CHECK(a.unproven.size() <= a.compared / 100 + 2);
 }
 
-template <class X>
-void check_catalog(const char* arith) {
+void check_catalog(arithmetic arith) {
   surfaces::for_each([&](auto surface) {
     for (const int size : {32, 57}) // 57: tiles cut at the image's edge
-      check_agreement<X>(surface, size, arith);
+      check_agreement(surface, size, arith);
   });
 }
 
 } // namespace
 
 TEST_CASE("beams agree with per-ray on every proven pixel: IA", "[raycast][beams]") {
-  check_catalog<interval<double>>("ia");
+  check_catalog(arithmetic::ia);
 }
 
 TEST_CASE("beams agree with per-ray on every proven pixel: AA", "[raycast][beams]") {
-  check_catalog<affine<double, 16>>("aa");
+  check_catalog(arithmetic::aa);
 }
 
 TEST_CASE("beams agree with per-ray on every proven pixel: reduced AA", "[raycast][beams]") {
-  check_catalog<reduced_affine<double>>("raa");
+  check_catalog(arithmetic::raa);
 }

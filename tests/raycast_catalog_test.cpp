@@ -3,6 +3,8 @@
 // Steiner's singular axes.
 #include "catch.hpp"
 
+#include "catalog_render.hpp"
+
 #include "raycast_support.hpp"
 
 TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[raycast][catalog]") {
@@ -16,7 +18,7 @@ TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[rayca
     for (const config& c : configs) {
       const render_options o = options_for(c, size);
       INFO(name_of(c));
-      frames.push_back(render<rounding::outward>(surface, view, o));
+      frames.push_back(examples::render_catalog(surface.name, o, rounding_mode::outward));
       check_frame(frames.back(), view, o);
     }
 
@@ -103,11 +105,11 @@ TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[rayca
     std::size_t thread_mismatches = 0;
     for (std::size_t fi = 0; fi < frames.size(); fi += 5) {
       render_options o = options_for(configs[fi], size, 1);
-      const frame one = render<rounding::outward>(surface, view, o);
+      const frame one = examples::render_catalog(surface.name, o, rounding_mode::outward);
       o.threads = 3;
       int calls = 0;
       o.progress = [&calls](int, int) { ++calls; };
-      const frame three = render<rounding::outward>(surface, view, o);
+      const frame three = examples::render_catalog(surface.name, o, rounding_mode::outward);
       CHECK(calls > 0);
       for (const frame* f : {&one, &three}) {
         const frame& two = frames[fi];
@@ -131,16 +133,15 @@ TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[rayca
 
 TEST_CASE("any thread count gives the same frame", "[raycast][threads]") {
   const surfaces::torus t;
-  const scene view = t.view();
   render_options o = options_for({arithmetic::aa, root_method::hybrid_newton, true}, 24, 1);
   o.height = 8;
-  const frame one = render<rounding::outward>(t, view, o);
+  const frame one = examples::render_catalog(t.name, o, rounding_mode::outward);
   REQUIRE(one.totals.hits > 0);
   // 0 is one per core; more threads than rows are not all started.
   for (const unsigned threads : {0u, 2u, 7u, 8u, 9u, 100000u}) {
     INFO(threads << " threads");
     o.threads = threads;
-    const frame f = render<rounding::outward>(t, view, o);
+    const frame f = examples::render_catalog(t.name, o, rounding_mode::outward);
     CHECK(same_bytes(f.color, one.color));
     CHECK(same_bytes(f.depth, one.depth));
     CHECK(same_bytes(f.cost, one.cost));
@@ -155,7 +156,7 @@ TEST_CASE("Steiner's axes: singular pixels stay finite and are counted", "[rayca
   SECTION("the default view") {
     render_options o = options_for({arithmetic::aa, root_method::pure, true}, 32);
     const scene view = s.view();
-    const frame f = render<rounding::outward>(s, view, o);
+    const frame f = examples::render_catalog(s.name, o, rounding_mode::outward);
     check_frame(f, view, o);
     std::printf("steiner default view: %zu hits, %zu singular normals\n", f.totals.hits,
                 f.totals.singular_normals);

@@ -157,3 +157,23 @@ TEMPLATE_LIST_TEST_CASE("where f has no value its sign is unknown, not positive"
     }
   }
 }
+
+TEMPLATE_LIST_TEST_CASE("a sign change across a gap in f's domain proves no root", "[roots]",
+                        all_types) {
+  using X = TestType;
+  using T = typename X::value_type;
+  // t + 0 sqrt(t^2 - g^2) is t where |t| >= g and has no value inside
+  // (-g, g), 0 included: no root (on [-1, 1.3], so that no split lands on
+  // 0). Once a candidate piece holds the whole gap, its ends have opposite
+  // signs and its inclusion is bounded (0 times sqrt's clipped range), yet
+  // f is not continuous there: IA called it verified.
+  const T gap = sizeof(T) == 4 ? T(1e-7) : T(1e-12);
+  const auto f = [gap](auto t) { return t + T(0) * sqrt(sqr(t) - T(gap * gap)); };
+  for (const root_options& o : configurations<X>(tolerance_for<X>)) {
+    INFO(describe<X>(o));
+    const auto r = first_root<X>(f, -1, T(1.3), o);
+    if (r.root) CHECK(str(r.root->status) != "verified");
+    for (const auto& root : all_roots<X>(f, -1, T(1.3), o).roots)
+      CHECK(str(root.status) != "verified");
+  }
+}

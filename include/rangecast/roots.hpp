@@ -43,7 +43,9 @@ enum class root_method {
 /// What is known of a reported root.
 enum class root_status {
   verified,   ///< a root provably lies in the enclosure: a sign change of f at its ends
-              ///< with a bounded inclusion between them (no pole), or an interval Newton
+              ///< where f is continuous (a bounded inclusion, no operand clipped to f's
+              ///< domain), told by point enclosures or, under outward rounding, by the
+              ///< affine form's own signs at the piece's ends; or an interval Newton
               ///< inclusion
   tolerance,  ///< not excluded: the enclosure is narrower than the tolerance, but no
               ///< root was proven (a double root, a near miss, a tangent ray, a pole)

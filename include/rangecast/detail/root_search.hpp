@@ -409,8 +409,10 @@ bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::valu
   // f1 e over those, as [lo, hi] products (each end rounded outward).
   const T lo_a = f1 >= 0 ? -f1 : out::down(f1 * a), lo_b = f1 >= 0 ? out::up(f1 * a) : -f1;
   const T hi_a = f1 >= 0 ? out::down(f1 * b) : f1, hi_b = f1 >= 0 ? f1 : out::up(f1 * b);
-  const T at_lo_min = out::down(out::down(f0 + lo_a) - r), at_lo_max = out::up(out::up(f0 + lo_b) + r);
-  const T at_hi_min = out::down(out::down(f0 + hi_a) - r), at_hi_max = out::up(out::up(f0 + hi_b) + r);
+  const T at_lo_min = out::down(out::down(f0 + lo_a) - r),
+          at_lo_max = out::up(out::up(f0 + lo_b) + r);
+  const T at_hi_min = out::down(out::down(f0 + hi_a) - r),
+          at_hi_max = out::up(out::up(f0 + hi_b) + r);
   return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
 }
 
