@@ -84,7 +84,11 @@ private:
 ///
 /// States: ordinary (finite center and radius); entire() (d = +inf, or any
 /// NaN or infinity met on the way: to_interval gives [-inf, +inf]); empty()
-/// (d = -inf, e.g. sqrt of a wholly negative form). Every non-finite value
+/// (d = -inf, e.g. sqrt of a wholly negative form). Every operation with an
+/// empty operand gives empty() (IEEE 1788; scalar operands finite): d = -inf
+/// propagates through sums and products by itself, and where it meets an
+/// infinity or a zero (a NaN d) one test of the result's d, on the slow
+/// path only, looks at the operands. Every non-finite value
 /// maps to entire in to_interval, so degenerate input never looks narrow.
 /// With rounding::outward every coefficient's rounding error goes into the
 /// new error of the operation (or d), so the form encloses the exact result.
@@ -218,7 +222,7 @@ public:
   friend affine operator*(const affine& x, T c) noexcept { return scale<false>(x, c); }
   friend affine operator*(T c, const affine& x) noexcept { return scale<false>(x, c); }
   friend affine operator/(const affine& x, T c) noexcept {
-    if (!(c > 0 || c < 0)) return entire();
+    if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
   friend affine operator/(T c, const affine& x) noexcept { return inverse(x) * c; }
@@ -259,6 +263,8 @@ public:
                   T(shared_count + 2) * shared_abs) +
            T(2 * N + 2) * tiny;
     }
+    if (!(e >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
+      if (x.is_empty_form() || y.is_empty_form()) return empty();
     z.add_new_error(bound<16>(e));
     return z;
   }
@@ -286,6 +292,8 @@ public:
       z.d_ = 0;
       T e = half_r2 + std::abs(two_x0) * x.d_;
       if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * tiny;
+      if (!(e >= 0)) [[unlikely]]
+        if (x.is_empty_form()) return empty();
       z.add_new_error(bound<12>(e));
       return z;
     }
@@ -294,6 +302,7 @@ public:
   /// x^n by repeated squaring on sqr (so even powers use the one-sided square
   /// rule); negative n through 1/x. pow(x, 0) = 1.
   friend affine pow(const affine& x, int n) noexcept {
+    if (x.is_empty_form()) return empty(); // pow(empty, 0) too
     if (n >= 0) return power(x, unsigned(n));
     return inverse(power(x, 0u - unsigned(n)));
   }
@@ -345,11 +354,13 @@ public:
 
   /// min and max keep correlation: min(x, y) = (x + y - |x - y|) / 2.
   friend affine min(const affine& x, const affine& y) noexcept {
+    if (x.is_empty_form() || y.is_empty_form()) return empty();
     if (certainly_le(x, y)) return x;
     if (certainly_le(y, x)) return y;
     return (x + y - abs(x - y)) * T(0.5);
   }
   friend affine max(const affine& x, const affine& y) noexcept {
+    if (x.is_empty_form() || y.is_empty_form()) return empty();
     if (certainly_ge(x, y)) return x;
     if (certainly_ge(y, x)) return y;
     return (x + y + abs(x - y)) * T(0.5);
@@ -401,6 +412,7 @@ private:
     z.d_ = d;
     return z;
   }
+  constexpr bool is_empty_form() const noexcept { return d_ < 0; }
 
   /// A form with this one's symbols and coefficients f(c_i) (abs_ summed;
   /// center and condensed term left 0), written without copying the rest.
@@ -550,6 +562,8 @@ private:
     T d = z.d_ + x.d_ + y.d_;
     if constexpr (Rounding::encloses) d += eps * (z.abs_ + std::abs(z.x0_));
     z.d_ = bound<8>(d);
+    if (!(z.d_ >= 0)) [[unlikely]] // -inf: an empty operand; NaN: maybe empty + entire
+      if (x.is_empty_form() || y.is_empty_form()) return empty();
     return z;
   }
 
@@ -557,7 +571,7 @@ private:
   /// multiplying by a rounded 1/c would round twice).
   template <bool Divide>
   static affine scale(const affine& x, T c) noexcept {
-    if (!(std::abs(c) < inf)) return entire();
+    if (!(std::abs(c) < inf)) return x.is_empty_form() ? empty() : entire();
     affine z;
     T abs_sum = 0;
     std::uint32_t k = 0;
@@ -575,6 +589,8 @@ private:
     T d = Divide ? x.d_ / std::abs(c) : x.d_ * std::abs(c);
     if constexpr (Rounding::encloses) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * tiny;
     z.d_ = bound<10>(d);
+    if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
+      if (x.is_empty_form()) return empty();
     return z;
   }
 

@@ -53,6 +53,15 @@ X sign_enclosure(const X& x) {
   }
 }
 
+/// Whether x is the empty set (never, for a plain number).
+template <class X>
+constexpr bool is_empty_value(const X& x) {
+  if constexpr (std::floating_point<X>)
+    return false;
+  else
+    return to_interval(x).is_empty();
+}
+
 } // namespace detail
 
 /// A value and its derivatives: f(x) and the N partials of f together
@@ -144,7 +153,7 @@ public:
     return x.map(sqr(x.v_), [&](const X& d) { return slope * d; });
   }
   friend constexpr dual pow(const dual& x, int n) {
-    if (n == 0) return dual(scalar_type(1));
+    if (n == 0) return dual(pow(x.v_, 0)); // 1, or empty for an empty value
     const X slope = scalar_type(n) * pow(x.v_, n - 1);
     return x.map(pow(x.v_, n), [&](const X& d) { return slope * d; });
   }
@@ -176,6 +185,7 @@ public:
   /// Where the order is uncertain the value is min of the values, and the
   /// derivative that of (x + y - |x - y|) / 2, which encloses both slopes.
   friend dual min(const dual& x, const dual& y) {
+    if (detail::is_empty_value(x.v_) || detail::is_empty_value(y.v_)) return dual(min(x.v_, y.v_));
     if (certainly_le(x.v_, y.v_)) return x;
     if (certainly_le(y.v_, x.v_)) return y;
     dual z = (x + y - abs(x - y)) * scalar_type(0.5);
@@ -183,6 +193,7 @@ public:
     return z;
   }
   friend dual max(const dual& x, const dual& y) {
+    if (detail::is_empty_value(x.v_) || detail::is_empty_value(y.v_)) return dual(max(x.v_, y.v_));
     if (certainly_ge(x.v_, y.v_)) return x;
     if (certainly_ge(y.v_, x.v_)) return y;
     dual z = (x + y + abs(x - y)) * scalar_type(0.5);

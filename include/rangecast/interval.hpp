@@ -28,8 +28,11 @@ namespace rangecast {
 ///   would produce (0/0, inf-inf, a NaN input) becomes entire, so a doubtful
 ///   result never looks like a narrow one;
 /// - empty(): no real value at all (lower() = +inf > upper() = -inf), e.g.
-///   sqrt of [-2, -1]. An operation with an empty operand returns some
-///   interval (any result encloses the empty set) but never NaN.
+///   sqrt of [-2, -1]. Every operation with an empty operand gives empty()
+///   (IEEE 1788), pow(x, 0) and empty * entire included; hull(empty(), y)
+///   is y, a union. The bounds do the work: the empty set's +inf > -inf
+///   falls through the same branches as an ordinary interval and lands on
+///   bounds out of order, so only the rare slow paths look at operands.
 /// Invariant: no bound is ever NaN, so `contains(x, 0.0)` never wrongly says
 /// "no" (a NaN bound would make every comparison false: a lost root).
 template <std::floating_point T = double, rounding_policy Rounding = rounding::outward>
@@ -78,23 +81,23 @@ public:
 
   friend RANGECAST_INLINE constexpr interval operator+(const interval& x,
                                                        const interval& y) noexcept {
-    return checked(Rounding::down(x.lo_ + y.lo_), Rounding::up(x.hi_ + y.hi_));
+    return checked(Rounding::down(x.lo_ + y.lo_), Rounding::up(x.hi_ + y.hi_), x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x,
                                                        const interval& y) noexcept {
-    return checked(Rounding::down(x.lo_ - y.hi_), Rounding::up(x.hi_ - y.lo_));
+    return checked(Rounding::down(x.lo_ - y.hi_), Rounding::up(x.hi_ - y.lo_), x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator+(const interval& x, T c) noexcept {
-    return checked(Rounding::down(x.lo_ + c), Rounding::up(x.hi_ + c));
+    return checked(Rounding::down(x.lo_ + c), Rounding::up(x.hi_ + c), x);
   }
   friend RANGECAST_INLINE constexpr interval operator+(T c, const interval& x) noexcept {
     return x + c;
   }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x, T c) noexcept {
-    return checked(Rounding::down(x.lo_ - c), Rounding::up(x.hi_ - c));
+    return checked(Rounding::down(x.lo_ - c), Rounding::up(x.hi_ - c), x);
   }
   friend RANGECAST_INLINE constexpr interval operator-(T c, const interval& x) noexcept {
-    return checked(Rounding::down(c - x.hi_), Rounding::up(c - x.lo_));
+    return checked(Rounding::down(c - x.hi_), Rounding::up(c - x.lo_), x);
   }
 
   /// [a,b]*[c,d]: by the signs of the factors, the two end products that
@@ -108,8 +111,8 @@ public:
     const T a = x.lo_, b = x.hi_, c = y.lo_, d = y.hi_;
     T lo, hi;
     if (a >= 0) {
-      if (c >= 0)
-        lo = a * c, hi = b * d;
+      if (c >= 0) // b < 0 here only for an empty x: then -inf, so that empty * empty is empty
+        lo = a * c, hi = b < 0 ? b : b * d;
       else if (d <= 0)
         lo = b * c, hi = a * d;
       else
@@ -135,8 +138,8 @@ public:
   }
   friend RANGECAST_INLINE constexpr interval operator*(const interval& x, T c) noexcept {
     // A constant's sign is known at compile time: one product per bound.
-    if (c > 0 && c < inf) return checked(Rounding::down(x.lo_ * c), Rounding::up(x.hi_ * c));
-    if (c < 0 && c > -inf) return checked(Rounding::down(x.hi_ * c), Rounding::up(x.lo_ * c));
+    if (c > 0 && c < inf) return checked(Rounding::down(x.lo_ * c), Rounding::up(x.hi_ * c), x);
+    if (c < 0 && c > -inf) return checked(Rounding::down(x.hi_ * c), Rounding::up(x.lo_ * c), x);
     return multiply_slow(x, c);
   }
   friend RANGECAST_INLINE constexpr interval operator*(T c, const interval& x) noexcept {
@@ -147,17 +150,19 @@ public:
   /// unbounded or undefined there, and entire is the one answer that can
   /// never hide a root. Otherwise two quotients, chosen by sign.
   friend constexpr interval operator/(const interval& x, const interval& y) noexcept {
+    if (x.is_empty() || y.is_empty()) return empty();
     if (y.lo_ <= 0 && y.hi_ >= 0) return entire();
     if (y.lo_ > 0) // y positive: small numerators over the large denominator
       return checked(Rounding::down(x.lo_ >= 0 ? x.lo_ / y.hi_ : x.lo_ / y.lo_),
-                     Rounding::up(x.hi_ >= 0 ? x.hi_ / y.lo_ : x.hi_ / y.hi_));
+                     Rounding::up(x.hi_ >= 0 ? x.hi_ / y.lo_ : x.hi_ / y.hi_), x, y);
     return checked(Rounding::down(x.hi_ >= 0 ? x.hi_ / y.hi_ : x.hi_ / y.lo_),
-                   Rounding::up(x.lo_ >= 0 ? x.lo_ / y.lo_ : x.lo_ / y.hi_));
+                   Rounding::up(x.lo_ >= 0 ? x.lo_ / y.lo_ : x.lo_ / y.hi_), x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator/(const interval& x, T c) noexcept {
-    if (!(c > 0 || c < 0)) return entire(); // 0 or NaN
-    const T p = x.lo_ / c, q = x.hi_ / c;
-    return checked(Rounding::down(std::min(p, q)), Rounding::up(std::max(p, q)));
+    // By the sign of c, so that the empty set's bounds stay out of order.
+    if (c > 0) return checked(Rounding::down(x.lo_ / c), Rounding::up(x.hi_ / c), x);
+    if (c < 0) return checked(Rounding::down(x.hi_ / c), Rounding::up(x.lo_ / c), x);
+    return x.is_empty() ? empty() : entire(); // 0 or NaN
   }
   friend constexpr interval operator/(T c, const interval& x) noexcept { return interval(c) / x; }
 
@@ -171,7 +176,9 @@ public:
   /// x^2, tight: [-1, 2]^2 = [0, 4], where x*x would give [-2, 4].
   friend RANGECAST_INLINE constexpr interval sqr(const interval& x) noexcept {
     const T a = x.lo_ * x.lo_, b = x.hi_ * x.hi_;
-    if (x.lo_ >= 0) return {nonnegative_down(a), Rounding::up(b), raw};
+    // hi * |hi| is hi^2 for x >= 0, and -inf for the empty set (lo = +inf
+    // takes this branch): its bounds stay out of order.
+    if (x.lo_ >= 0) return {nonnegative_down(a), Rounding::up(x.hi_ * std::abs(x.hi_)), raw};
     if (x.hi_ <= 0) return {nonnegative_down(b), Rounding::up(a), raw};
     return {T(0), Rounding::up(std::max(a, b)), raw};
   }
@@ -251,9 +258,13 @@ public:
   }
 
   friend constexpr interval min(const interval& x, const interval& y) noexcept {
+    if (x.is_empty() || y.is_empty()) [[unlikely]]
+      return empty(); // the bounds' min would mix the two: [-inf, -inf] from entire
     return {std::min(x.lo_, y.lo_), std::min(x.hi_, y.hi_), raw};
   }
   friend constexpr interval max(const interval& x, const interval& y) noexcept {
+    if (x.is_empty() || y.is_empty()) [[unlikely]]
+      return empty();
     return {std::max(x.lo_, y.lo_), std::max(x.hi_, y.hi_), raw};
   }
 
@@ -351,12 +362,20 @@ private:
   static constexpr raw_tag raw{};
   constexpr interval(T lo, T hi, raw_tag) noexcept : lo_(lo), hi_(hi) {}
 
-  /// Bounds fresh from an operation: lo > hi can only come from an empty
-  /// operand, and a NaN only from one (empty + entire); NaN becomes entire.
-  RANGECAST_INLINE static constexpr interval checked(T lo, T hi) noexcept {
+  /// Bounds fresh from an operation on x (and y): lo > hi can only come
+  /// from an empty operand; a NaN from one (empty + entire) or from
+  /// infinite points ([inf, inf] + [-inf, 0]). Empty operands give empty(),
+  /// any other NaN entire(): the operands are looked at on this slow path only.
+  RANGECAST_INLINE static constexpr interval checked(T lo, T hi, const interval& x,
+                                                     const interval& y = interval()) noexcept {
     if (!(lo <= hi)) [[unlikely]]
-      return (lo != lo || hi != hi) ? entire() : empty();
+      return settle(lo, hi, x, y);
     return {lo, hi, raw};
+  }
+  [[gnu::cold]] static constexpr interval settle(T lo, T hi, const interval& x,
+                                                 const interval& y) noexcept {
+    if (x.is_empty() || y.is_empty()) return empty();
+    return (lo != lo || hi != hi) ? entire() : empty();
   }
 
   /// A lower bound of a non-negative result, never below zero.

@@ -34,7 +34,10 @@ namespace rangecast {
 ///
 /// States: ordinary (finite center, coefficients and d); entire() (d = +inf,
 /// or any NaN or infinity met on the way: to_interval gives [-inf, +inf]);
-/// empty() (d = -inf, e.g. sqrt of a wholly negative form).
+/// empty() (d = -inf, e.g. sqrt of a wholly negative form). Every operation
+/// with an empty operand gives empty() (IEEE 1788; scalar operands finite),
+/// as in affine: one test of the result's d, whose slow path alone looks
+/// at the operands.
 template <std::floating_point T = double, std::size_t K = 1,
           rounding_policy Rounding = rounding::outward,
           approximation_policy Approx = approx::chebyshev>
@@ -148,7 +151,7 @@ public:
     return scale<false>(x, c);
   }
   friend constexpr reduced_affine operator/(const reduced_affine& x, T c) noexcept {
-    if (!(c > 0 || c < 0)) return entire();
+    if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
   friend reduced_affine operator/(T c, const reduced_affine& x) noexcept { return inverse(x) * c; }
@@ -184,6 +187,8 @@ public:
       e += eps * (rounded + abs_z + std::abs(x0y0) + std::abs(z.x0_) + T(K + 2) * shared_abs) +
            T(2 * K + 2) * floor_error;
     z.d_ = bound<16>(e);
+    if (!(z.d_ >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
+      return settle(z, x, y);
     return z;
   }
 
@@ -216,6 +221,8 @@ public:
       T e = half_r2 + std::abs(two_x0) * x.d_;
       if constexpr (Rounding::encloses) e += eps * (abs_z + x0sq + z.x0_) + T(K + 3) * floor_error;
       z.d_ = bound<12>(e);
+      if (!(z.d_ >= 0)) [[unlikely]]
+        return settle(z, x, x);
       return z;
     }
   }
@@ -223,6 +230,7 @@ public:
   /// x^n by repeated squaring on sqr (even powers use the one-sided square
   /// rule); negative n through 1/x. pow(x, 0) = 1.
   friend constexpr reduced_affine pow(const reduced_affine& x, int n) noexcept {
+    if (x.is_empty_form()) return empty(); // pow(empty, 0) too
     if (n >= 0) return power(x, unsigned(n));
     return inverse(power(x, 0u - unsigned(n)));
   }
@@ -268,11 +276,13 @@ public:
   }
   /// min and max keep correlation: min(x, y) = (x + y - |x - y|) / 2.
   friend reduced_affine min(const reduced_affine& x, const reduced_affine& y) noexcept {
+    if (x.is_empty_form() || y.is_empty_form()) return empty();
     if (certainly_le(x, y)) return x;
     if (certainly_le(y, x)) return y;
     return (x + y - abs(x - y)) * T(0.5);
   }
   friend reduced_affine max(const reduced_affine& x, const reduced_affine& y) noexcept {
+    if (x.is_empty_form() || y.is_empty_form()) return empty();
     if (certainly_ge(x, y)) return x;
     if (certainly_ge(y, x)) return y;
     return (x + y + abs(x - y)) * T(0.5);
@@ -339,6 +349,13 @@ private:
     z.d_ = d;
     return z;
   }
+  constexpr bool is_empty_form() const noexcept { return d_ < 0; }
+  /// A result whose d is not >= 0: empty() if an operand is, else z as it
+  /// is (a NaN d reads as entire).
+  [[gnu::cold]] static constexpr reduced_affine
+  settle(const reduced_affine& z, const reduced_affine& x, const reduced_affine& y) noexcept {
+    return x.is_empty_form() || y.is_empty_form() ? empty() : z;
+  }
 
   constexpr T abs_sum() const noexcept {
     T s = 0;
@@ -373,13 +390,15 @@ private:
     T d = x.d_ + y.d_;
     if constexpr (Rounding::encloses) d += eps * (abs_z + std::abs(z.x0_));
     z.d_ = bound<K + 5>(d);
+    if (!(z.d_ >= 0)) [[unlikely]] // -inf: an empty operand; NaN: maybe empty + entire
+      return settle(z, x, y);
     return z;
   }
 
   /// x * c, or x / c (dividing each coefficient rounds once).
   template <bool Divide>
   RANGECAST_INLINE static constexpr reduced_affine scale(const reduced_affine& x, T c) noexcept {
-    if (!(std::abs(c) < inf)) return entire();
+    if (!(std::abs(c) < inf)) return x.is_empty_form() ? empty() : entire();
     reduced_affine z;
     T abs_z = 0;
     for (std::size_t k = 0; k < K; ++k) {
@@ -391,6 +410,8 @@ private:
     if constexpr (Rounding::encloses)
       d += eps * (abs_z + std::abs(z.x0_) + d) + T(K + 1) * floor_error;
     z.d_ = bound<10>(d);
+    if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
+      return settle(z, x, x);
     return z;
   }
 
