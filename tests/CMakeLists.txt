@@ -14,6 +14,7 @@ set(rangecast_test_files
   interval_edge_test         2
   interval_random_test       4
   empty_set_test             2
+  qualified_calls_test       2
   affine_test                2
   dual_test                  2
   io_test                    1
@@ -50,7 +51,7 @@ set(rangecast_test_files
 set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number types' tests")
 set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test
-  interval_random_test empty_set_test affine_test dual_test io_test headers_test shared_api_interval_test
+  interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test)
 
 set(rangecast_test_sources)

@@ -1,9 +1,14 @@
-// rangecast/scalar.hpp: the shared maths API on plain floating-point numbers.
+// rangecast/scalar.hpp: the shared maths API on plain floating-point
+// numbers, and its qualified spelling for every number type.
 //
-// interval, affine and dual find their functions by ADL. A plain double has
-// no associated namespace, so these overloads let one generic lambda, written
-// inside namespace rangecast or after `using namespace rangecast;` (or with
-// `using rangecast::sqr;` and friends), run on double as well.
+// interval, affine and dual define their functions as hidden friends, found
+// by ADL: `sqrt(x)`. A plain double has no associated namespace, so the
+// overloads below let one generic lambda, written inside namespace rangecast
+// or after `using namespace rangecast;` (or with `using rangecast::sqr;` and
+// friends), run on double as well. The qualified spelling
+// `rangecast::sqrt(x)` works for every type too: one forwarding template
+// per function, viable only where the hidden friend is (and so never in the
+// way of the friend's own conversions, such as min(x, 1.0) on intervals).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +18,75 @@
 #include "detail/config.hpp"
 
 namespace rangecast {
+
+namespace detail::adl {
+// Each check and call sees only what ADL finds: the hidden friends. A
+// deleted function of the same name stops ordinary lookup here, so the
+// forwarding templates of namespace api (below, found by ordinary lookup
+// only) never see themselves.
+#define RANGECAST_ADL_CALL(name)                                                                   \
+  void name() = delete;                                                                            \
+  template <class... A>                                                                            \
+  concept has_##name = requires(const A&... a) {                                                   \
+    name(a...);                                                                                    \
+  };                                                                                               \
+  template <class... A>                                                                            \
+  constexpr decltype(auto) call_##name(const A&... a) noexcept(noexcept(name(a...))) {             \
+    return name(a...);                                                                             \
+  }
+#define RANGECAST_SHARED_API(X)                                                                    \
+  X(sqr)                                                                                           \
+  X(pow)                                                                                           \
+  X(sqrt)                                                                                          \
+  X(exp)                                                                                           \
+  X(log)                                                                                           \
+  X(sin)                                                                                           \
+  X(cos)                                                                                           \
+  X(abs)                                                                                           \
+  X(min)                                                                                           \
+  X(max)                                                                                           \
+  X(mid)                                                                                           \
+  X(rad)                                                                                           \
+  X(width)                                                                                         \
+  X(contains)                                                                                      \
+  X(hull)                                                                                          \
+  X(intersect)                                                                                     \
+  X(to_interval)                                                                                   \
+  X(certainly_lt)                                                                                  \
+  X(certainly_le)                                                                                  \
+  X(certainly_gt)                                                                                  \
+  X(certainly_ge)                                                                                  \
+  X(certainly_eq)                                                                                  \
+  X(certainly_ne)                                                                                  \
+  X(possibly_lt)                                                                                   \
+  X(possibly_le)                                                                                   \
+  X(possibly_gt)                                                                                   \
+  X(possibly_ge)                                                                                   \
+  X(possibly_eq)                                                                                   \
+  X(possibly_ne)
+RANGECAST_SHARED_API(RANGECAST_ADL_CALL)
+} // namespace detail::adl
+
+/// The shared API at namespace scope: rangecast::sqrt(x), rangecast::contains(x, 0.0),
+/// rangecast::to_interval(a). Namespace rangecast holds no declaration of
+/// these names itself, only the using-directive for this namespace, so
+/// qualified calls find them here while ADL (which ignores using-directives)
+/// finds the hidden friends alone.
+namespace api {
+
+/// name(args...) for the number types: the hidden friend, whenever one is
+/// viable. Beside a friend that matches as well, the friend wins (a
+/// non-template beats a template), so unqualified calls are unchanged.
+#define RANGECAST_QUALIFIED(name)                                                                  \
+  template <class... A>                                                                            \
+  requires detail::adl::has_##name<A...> constexpr decltype(auto) name(const A&... a) noexcept(    \
+      noexcept(detail::adl::call_##name(a...))) {                                                  \
+    return detail::adl::call_##name(a...);                                                         \
+  }
+RANGECAST_SHARED_API(RANGECAST_QUALIFIED)
+#undef RANGECAST_QUALIFIED
+#undef RANGECAST_SHARED_API
+#undef RANGECAST_ADL_CALL
 
 /// x^2. For the interval types sqr beats x*x: it knows both factors are equal.
 template <std::floating_point T>
@@ -112,5 +186,9 @@ template <std::floating_point T>
 constexpr bool possibly_ge(T x, T y) noexcept {
   return x >= y;
 }
+
+} // namespace api
+
+using namespace api;
 
 } // namespace rangecast
