@@ -43,7 +43,11 @@ TEMPLATE_LIST_TEST_CASE("overflow on part of the domain never discards the root"
       // AA's e^t - e^t is 0, so narrowing lands on a piece that ends on the
       // root, and f = 0 exactly at an end is no sign change.
       const bool on_end = affine_form<X> && o.narrowing && o.method == root_method::pure;
-      CHECK(str(r.root->status) == (on_end ? "tolerance" : "verified"));
+      // A sign past the end, a few ulps on, may prove it after all.
+      if (on_end)
+        CHECK((str(r.root->status) == "tolerance" || str(r.root->status) == "verified"));
+      else
+        CHECK(str(r.root->status) == "verified");
       const auto all = all_roots<X>(nan_part, 0, 1000, o);
       REQUIRE(!all.roots.empty());
       CHECK(encloses<X>(all.roots.front().enclosure, 2.0));

@@ -41,7 +41,6 @@ TEMPLATE_LIST_TEST_CASE("first_root finds a simple first root, verified", "[root
 TEMPLATE_LIST_TEST_CASE("without the uniqueness proof a root is verified with one inclusion less",
                         "[roots]", all_types) {
   using X = TestType;
-  using T = typename X::value_type;
   const double tol = tolerance_for<X>;
   for (root_options o : configurations<X>(tol)) {
     if (o.method != root_method::pure) continue; // hybrids prove uniqueness on the way

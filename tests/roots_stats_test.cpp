@@ -52,8 +52,13 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
         CHECK(calls == s.f_evaluations + s.g_evaluations + s.point_evaluations);
         CHECK(s.inclusion_evaluations() == s.f_evaluations + s.g_evaluations);
         CHECK(s.f_evaluations >= 1);
-        // Every piece popped is evaluated; all_roots pops every piece.
-        if (all) {
+        // Every piece popped is evaluated; all_roots pops every piece. AA's
+        // narrowing may shrink a piece to a candidate, which then gets an
+        // inclusion of its own.
+        if (all && affine_form<X> && o.narrowing) {
+          CHECK(s.f_evaluations >= 1 + 2 * s.subdivisions);
+          CHECK(s.f_evaluations <= 1 + 3 * s.subdivisions + 2);
+        } else if (all) {
           CHECK(s.f_evaluations == 1 + 2 * s.subdivisions);
         } else {
           CHECK(s.f_evaluations <= 1 + 2 * s.subdivisions);
@@ -67,10 +72,12 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
             CHECK(s.g_evaluations == 0);
             CHECK(s.point_evaluations == 0);
           } else {
-            // One G and two or three signs per candidate verified.
+            // One G and two or three signs per candidate verified; where an
+            // end's sign is hidden by rounding, up to 2 x 17 signs past the
+            // ends and one G more.
             CHECK(s.g_evaluations >= 1);
-            CHECK(2 * s.g_evaluations <= s.point_evaluations);
-            CHECK(s.point_evaluations <= 3 * s.g_evaluations);
+            CHECK(s.g_evaluations <= s.point_evaluations);
+            CHECK(s.point_evaluations <= 37 * s.g_evaluations);
           }
         } else {
           CHECK(s.g_evaluations > 0);

@@ -27,14 +27,19 @@ TEMPLATE_LIST_TEST_CASE("tolerance 0 splits to floating-point resolution and end
     {
       const auto r = first_root<X>(double_root_f, 0, 3, o);
       REQUIRE(r.root);
-      CHECK(str(r.root->status) == "resolution");
+      // Without rounding control f(1) is [0, 0] itself: a proof.
+      if (X::rounding_type::encloses)
+        CHECK(str(r.root->status) == "resolution");
+      else
+        CHECK((str(r.root->status) == "resolution" || str(r.root->status) == "verified"));
       CHECK(encloses<X>(r.root->enclosure, 1.0));
       CHECK(r.root->enclosure.upper() - r.root->enclosure.lower() <= T(2 * ulp));
     }
     {
       const auto r = all_roots<X>([](auto t) { return sin(t); }, 0, 10, o);
       REQUIRE(r.roots.size() == 4);
-      CHECK(str(r.roots[0].status) == "resolution");
+      CHECK((str(r.roots[0].status) == "resolution" || str(r.roots[0].status) == "verified"));
+      CHECK(encloses<X>(r.roots[0].enclosure, 0.0));
       for (std::size_t i = 1; i < 4; ++i)
         CHECK(str(r.roots[i].status) == "verified");
     }
@@ -43,7 +48,8 @@ TEMPLATE_LIST_TEST_CASE("tolerance 0 splits to floating-point resolution and end
       // thousand pieces deep, past the inline stack.
       const auto r = first_root<X>([](auto t) { return t; }, 0, 1, o);
       REQUIRE(r.root);
-      CHECK(str(r.root->status) == "resolution");
+      // f(0) = [0, 0] exactly, no operation rounded: a proof, the root itself.
+      CHECK(str(r.root->status) == "verified");
       CHECK(r.root->enclosure.lower() == 0);
       CHECK(r.root->enclosure.upper() <= std::numeric_limits<T>::min());
       if (o.method == root_method::pure && !(affine_form<X> && o.narrowing))

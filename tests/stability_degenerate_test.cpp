@@ -93,7 +93,10 @@ TEST_CASE(root_at_ends::id, "[stability]") {
       const auto r = first_root<X>(p.f(), p.a, p.b, o);
       REQUIRE(r.root);
       INFO(show(*r.root));
-      CHECK(r.root->status == root_status::tolerance);
+      if (r.root->status == root_status::verified) // f(end) = [0, 0] exactly
+        CHECK(r.root->enclosure == interval<double>(end));
+      else
+        CHECK(r.root->status == root_status::tolerance);
       CHECK(holds(r.root->enclosure, end));
       CHECK(p.a <= r.root->enclosure.lower());
       CHECK(r.root->enclosure.upper() <= p.b);

@@ -640,7 +640,8 @@ struct root_at_ends {
 
   // f = 0 exactly at an end leaves no sign change to find, and interval
   // Newton cannot put the root strictly inside: status tolerance, not
-  // verified, the enclosure touching the end.
+  // verified, the enclosure touching the end; unless the point enclosure at
+  // the end is [0, 0] itself (f = t at 0: no operation rounds), a proof.
   static constexpr double tolerance = 1e-9;
 
   static auto at_start() {

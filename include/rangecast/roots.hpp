@@ -43,12 +43,15 @@ enum class root_method {
 /// What is known of a reported root.
 enum class root_status {
   verified,   ///< a root provably lies in the enclosure: a sign change of f at its ends
-              ///< with a bounded inclusion between them (no pole), or an interval Newton
-              ///< inclusion
+              ///< with a bounded inclusion between them (no pole), an interval Newton
+              ///< inclusion, or a point enclosure [0, 0]
   tolerance,  ///< not excluded: the enclosure is narrower than the tolerance, but no
-              ///< root was proven (a double root, a near miss, a tangent ray, a pole)
-  resolution, ///< not excluded, and the enclosure cannot be split in floating point
+              ///< root was proven (a double root, a near miss, a tangent ray, a pole);
+              ///< it may hold no root at all
+  resolution, ///< not excluded, and the enclosure cannot be split in floating point;
+              ///< it may hold no root at all
   budget,     ///< the evaluation budget ran out: roots may lie anywhere in the enclosure
+              ///< (also when it cut a refinement short: t is then that bracket's midpoint)
 };
 
 inline const char* to_string(root_status s) noexcept {
@@ -102,12 +105,28 @@ struct root_options {
 };
 
 /// A root of f, as far as the search could tell.
+///
+/// What the enclosure holds, by status (under rounding::outward; under
+/// rounding::none up to rounding error):
+/// - verified: a root (the first root of f for first_root, none lying in
+///   an excluded piece before it);
+/// - budget: every root of the domain not yet excluded, from its lower end
+///   up to the domain's end (first_root: the first root, if any, lies in it);
+/// - tolerance, resolution: a piece no inclusion could exclude; it may hold
+///   no root (a near miss, a pole). With verify on, where f is continuous
+///   and monotone on the piece but an end's sign is hidden by rounding, the
+///   piece is widened past that end (to the tolerance or 64 ulps, inside the domain)
+///   to the first point with a sign, and a sign change there proves the
+///   root (verified, in the widened enclosure). Nothing more is promised:
+///   with verify off a root may lie just past the piece, within the
+///   tolerance, or nowhere near it.
 template <std::floating_point T>
 struct root_estimate {
-  T t;                   ///< the estimate
-  interval<T> enclosure; ///< holds the root (verified), or every root not yet excluded
+  T t;                   ///< the estimate, inside the enclosure
+  interval<T> enclosure; ///< see above: what it holds depends on the status
   root_status status;
-  bool unique = false; ///< proven the only root in the enclosure (f monotone there)
+  bool unique = false; ///< a verified root, proven the only one in the enclosure (f
+                       ///< monotone there); never set on an unproven piece
 };
 
 /// Work done by one search; Table 3 counts inclusion_evaluations().
@@ -249,11 +268,14 @@ all_roots(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_double
       // A root on a split point shows up in both halves: merge what touches.
       if (!roots.empty() && r->enclosure.lower() <= roots.back().enclosure.upper()) {
         auto& last = roots.back();
+        // Still alone if the hull is an enclosure already proven to hold one root.
+        const bool unique = (last.unique && contains(last.enclosure, r->enclosure)) ||
+                            (r->unique && contains(r->enclosure, last.enclosure));
         last.enclosure = hull(last.enclosure, r->enclosure);
         last.t = mid(last.enclosure);
         if (r->status == root_status::verified || r->status == root_status::budget)
           last.status = r->status;
-        last.unique = false;
+        last.unique = unique;
       } else {
         roots.push_back(*r);
       }

@@ -94,8 +94,9 @@ class point_stage {
   using point = P;
 
 public:
-  point_stage(point_function<P> f, T tolerance, const root_options& options)
-      : f_(f), tolerance_(tolerance), opt_(options) {}
+  point_stage(point_function<P> f, T tolerance, const root_options& options, T domain_lo,
+              T domain_hi)
+      : f_(f), tolerance_(tolerance), opt_(options), domain_lo_(domain_lo), domain_hi_(domain_hi) {}
 
   root_stats& stats() noexcept { return stats_; }
   const root_stats& stats() const noexcept { return stats_; }
@@ -108,12 +109,17 @@ public:
   /// The sign of f at t from a point enclosure: 0 when it cannot be told,
   /// or when f has no value at t (an empty enclosure, e.g. sqrt below its
   /// domain: its lower bound +inf must not pass for a positive sign).
-  int sign_at(T t) {
+  int sign_at(T t) { return sign_of(value_at(t)); }
+  point value_at(T t) {
     ++stats_.point_evaluations;
-    const point v = f_.range_on(t, t);
+    return f_.range_on(t, t);
+  }
+  static int sign_of(const point& v) noexcept {
     if (v.is_empty()) return 0;
     return v.lower() > 0 ? 1 : (v.upper() < 0 ? -1 : 0);
   }
+  /// A point enclosure [0, 0]: f is defined at the point and exactly 0 there.
+  static bool exactly_zero(const point& v) noexcept { return v.lower() == 0 && v.upper() == 0; }
 
   /// A root proven in [lo, hi] by other means (an affine form's signs): made
   /// unique, if asked, by one inclusion of f' that excludes 0.
@@ -129,37 +135,60 @@ public:
   /// A piece that could not be excluded, verified if asked; nullopt when
   /// verification excludes it after all (on a monotone piece, equal end
   /// signs prove there is no root). Signs prove nothing where f may not be
-  /// continuous (a pole, an edge of its domain).
+  /// continuous (a pole, an edge of its domain); a point enclosure [0, 0]
+  /// proves a root anywhere. `unique` is set on verified roots only.
   RANGECAST_NOINLINE std::optional<root_estimate<T>> candidate(T lo, T hi, root_status status,
                                                                bool continuous) {
     root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), status};
-    if (opt_.verify && continuous) {
-      const int s_lo = sign_at(lo), s_hi = sign_at(hi);
-      if (s_lo * s_hi < 0 && !opt_.uniqueness) {
-        r.status = root_status::verified;
-        return r;
+    if (!opt_.verify) return r;
+    // f exactly 0 at an end (a root on a split point): the root itself. At
+    // lo it is the first root of the piece; at hi, f monotone on the piece
+    // makes it the only one.
+    const point v_lo = value_at(lo);
+    if (exactly_zero(v_lo))
+      return root_estimate<T>{lo, interval<T>(lo), root_status::verified, true};
+    const point v_hi = lo < hi ? value_at(hi) : v_lo;
+    if (exactly_zero(v_hi)) {
+      r = {hi, interval<T>(lo, hi), root_status::verified};
+      if (continuous) {
+        ++stats_.g_evaluations;
+        if (excludes_zero(f_.slope_on(lo, hi)))
+          r = {hi, interval<T>(hi), root_status::verified, true};
       }
-      const point g = f_.slope_on(lo, hi);
-      ++stats_.g_evaluations;
-      r.unique = excludes_zero(g);
-      if (s_lo * s_hi < 0) {
+      return r;
+    }
+    if (!continuous) return r;
+    const int s_lo = sign_of(v_lo), s_hi = sign_of(v_hi);
+    if (s_lo * s_hi < 0 && !opt_.uniqueness) {
+      r.status = root_status::verified;
+      return r;
+    }
+    const point g = f_.slope_on(lo, hi);
+    ++stats_.g_evaluations;
+    const bool monotone = excludes_zero(g);
+    if (s_lo * s_hi < 0) {
+      r.status = root_status::verified;
+      r.unique = monotone;
+    } else if (monotone && s_lo * s_hi > 0) {
+      return std::nullopt; // monotone without a sign change: a near miss, not a root
+    } else if (monotone) {
+      // An end too close to 0 to sign: one interval Newton step decides.
+      switch (newton_step(lo, hi, g)) {
+      case newton::excluded:
+        return std::nullopt;
+      case newton::proven:
         r.status = root_status::verified;
-      } else if (r.unique && s_lo * s_hi > 0) {
-        return std::nullopt; // monotone without a sign change: a near miss, not a root
-      } else if (r.unique) {
-        // An end too close to 0 to sign: one interval Newton step decides.
-        switch (newton_step(lo, hi, g)) {
-        case newton::excluded:
-          return std::nullopt;
-        case newton::proven:
-          r.status = root_status::verified;
-          break;
-        case newton::unknown:
-          break;
-        }
-        r.enclosure = interval<T>(lo, hi);
-        r.t = std::midpoint(lo, hi);
+        r.unique = true;
+        break;
+      case newton::unknown:
+        break;
       }
+      r.enclosure = interval<T>(lo, hi);
+      r.t = std::midpoint(lo, hi);
+      // Still unknown: the root may lie just past an end whose sign rounding
+      // hides (at tolerance 0, the neighbouring piece). Look for a sign
+      // beyond it.
+      if (r.status != root_status::verified) bracket_beyond(r, s_lo, s_hi);
     }
     return r;
   }
@@ -179,6 +208,39 @@ private:
     lo = kept.lower();
     hi = kept.upper();
     return inside ? newton::proven : newton::unknown;
+  }
+
+  /// r's enclosure [lo, hi] is monotone and not excluded, but an end's sign
+  /// (0: within rounding of 0) leaves the root undecided. Steps each such
+  /// end outward by 1, 2, 4, ... ulps, inside the domain, to the first point
+  /// with a sign; opposite signs at the new ends, with an inclusion of f'
+  /// between them that is bounded on f's domain (so f is continuous there),
+  /// prove a root in the wider enclosure. It may grow to the tolerance or 64
+  /// ulps, whichever is more, so that its midpoint stays as good an estimate.
+  void bracket_beyond(root_estimate<T>& r, int s_lo, int s_hi) {
+    T lo = r.enclosure.lower(), hi = r.enclosure.upper();
+    const T scale = std::max(std::abs(lo), std::abs(hi));
+    const T limit = std::max(tolerance_, 64 * (next_up(scale) - scale));
+    const auto step_out = [&](T& end, int& sign, bool up) {
+      const T ulp = up ? next_up(end) - end : end - next_down(end);
+      for (int k = 0; sign == 0 && k <= 16; ++k) {
+        const T t = up ? end + std::ldexp(ulp, k) : end - std::ldexp(ulp, k);
+        if (!(domain_lo_ <= t && t <= domain_hi_) || !(std::abs(t - end) <= limit)) break;
+        sign = sign_at(t);
+        if (sign != 0) end = t;
+      }
+    };
+    if (s_lo == 0) step_out(lo, s_lo, false);
+    if (s_hi == 0) step_out(hi, s_hi, true);
+    if (!(s_lo * s_hi < 0) || !(hi - lo <= limit)) return;
+    const unsigned clips = domain_clips;
+    const point g = f_.slope_on(lo, hi);
+    ++stats_.g_evaluations;
+    if (!g.is_bounded() || domain_clips != clips) return;
+    r.status = root_status::verified;
+    r.enclosure = interval<T>(lo, hi);
+    r.t = std::midpoint(lo, hi);
+    r.unique = excludes_zero(g);
   }
 
 public:
@@ -212,10 +274,15 @@ public:
       for (const T end : {a, b}) {
         const int s = sign_at(end);
         tighten(end, s);
-        if (s == 0) { // f within rounding of 0 there (or exactly 0): try its neighbours
-          const T below = next_down(end), above = next_up(end);
-          if (lo <= below) tighten(below, sign_at(below));
-          if (above <= hi) tighten(above, sign_at(above));
+        if (s == 0) { // f within rounding of 0 there (or exactly 0): the first signs around
+          const T ulp_below = end - next_down(end), ulp_above = next_up(end) - end;
+          int s_below = 0, s_above = 0;
+          for (int k = 0; k <= 16 && (s_below == 0 || s_above == 0); ++k) {
+            const T below = end - std::ldexp(ulp_below, k), above = end + std::ldexp(ulp_above, k);
+            if (s_below == 0 && lo <= below) tighten(below, s_below = sign_at(below));
+            if (s_above == 0 && above <= hi) tighten(above, s_above = sign_at(above));
+            if (!(lo <= below) && !(above <= hi)) break;
+          }
         }
       }
       r.enclosure = interval<T>(enclosure_lo, enclosure_hi);
@@ -329,11 +396,17 @@ private:
     }
     r.t = std::midpoint(lo, hi);
     r.enclosure = interval<T>(lo, hi);
+    // The budget cut the refinement short: the root is proven in the
+    // enclosure, but not to the tolerance. Say so (the search reports it
+    // as its budget root).
+    if (!(hi - lo < tolerance_) && stats_.inclusion_evaluations() >= opt_.max_evaluations)
+      r.status = root_status::budget;
   }
 
   point_function<P> f_;
   T tolerance_;
   const root_options& opt_;
+  T domain_lo_, domain_hi_; // the search's domain: brackets stay inside it
   root_stats stats_;
 };
 
@@ -420,7 +493,7 @@ class root_search {
 public:
   root_search(F& f, T a, T b, const root_options& options)
       : f_(f), a_(a), b_(b), opt_(options),
-        points_(point_function<point>::of(f), T(options.tolerance), options) {
+        points_(point_function<point>::of(f), T(options.tolerance), options, a, b) {
     if (!(std::abs(a) < inf && std::abs(b) < inf && a <= b))
       throw std::invalid_argument("root search: the domain [" + std::to_string(a) + ", " +
                                   std::to_string(b) + "] must be finite with a <= b");
@@ -472,6 +545,17 @@ public:
       const T m = std::midpoint(lo, hi);
       const bool small = hi - lo < T(opt_.tolerance);
       if (small || !(lo < m && m < hi)) {
+        // Narrowed down to a candidate from a piece that was none: the
+        // narrowed piece gets an inclusion of its own, which may exclude it
+        // (the parallelogram of 1/(t - 1) far from the pole reaches 0 at a
+        // piece's end, where f is nowhere near it).
+        if (lo != piece_lo || hi != piece_hi) {
+          const T piece_m = std::midpoint(piece_lo, piece_hi);
+          if (!(piece_hi - piece_lo < T(opt_.tolerance)) && piece_lo < piece_m && piece_m < piece_hi) {
+            stack.push(lo, hi);
+            continue;
+          }
+        }
         // The form itself may prove a root in the piece it was evaluated on,
         // which narrowing showed to hold no root outside [lo, hi]: no sign
         // test needed.
@@ -494,7 +578,17 @@ public:
         if (points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol)))) {
           const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
           if (s_lo * s_hi > 0) continue; // monotone, no sign change: no root
-          if (s_lo * s_hi < 0) return points_.refine(lo, hi, s_lo);
+          if (s_lo * s_hi < 0) {
+            auto r = points_.refine(lo, hi, s_lo);
+            // The budget cut the refinement short: a budget root, the last,
+            // holding what is left of the domain.
+            if (r.status == root_status::budget) {
+              stack = {};
+              r.enclosure = interval<T>(lo, b_);
+              r.unique = false;
+            }
+            return r;
+          }
           // A sign too close to 0 to tell: keep splitting.
         }
       }
