@@ -216,3 +216,25 @@ TEMPLATE_TEST_CASE("no operation on any mix of special intervals has a NaN bound
   REQUIRE(bad == 0);
   REQUIRE(bad_measures == 0);
 }
+
+TEMPLATE_TEST_CASE("a negative power of an interval holding 0: what interval.hpp's comment says",
+                   "[interval][edge][pow]", float_out, double_out) {
+  using I = TestType;
+  using T = typename I::value_type;
+  const T inf = std::numeric_limits<T>::infinity();
+  // Even n: positive on both sides of 0, [1/mag^|n|, +inf], not entire.
+  const I even = pow(I(-1, 2), -2);
+  CHECK(even.upper() == inf);
+  CHECK(even.lower() > T(0.24));
+  CHECK(even.lower() <= T(0.25));
+  CHECK(pow(I(0, 2), -4).lower() <= T(1) / 16);
+  CHECK(pow(I(0, 2), -4).upper() == inf);
+  CHECK(pow(I(0), -2).is_entire());
+  // Odd n: one-sided where 0 is an end, entire where it is interior or x = [0, 0].
+  CHECK(pow(I(0, 2), -3).lower() <= T(1) / 8);
+  CHECK(pow(I(0, 2), -3).upper() == inf);
+  CHECK(pow(I(-2, 0), -3).lower() == -inf);
+  CHECK(pow(I(-2, 0), -3).upper() >= -T(1) / 8);
+  CHECK(pow(I(-1, 2), -3).is_entire());
+  CHECK(pow(I(0), -1).is_entire());
+}

@@ -186,8 +186,11 @@ public:
   /// x^n for any integer n, tight: even powers start at the magnitude
   /// minimum, negative powers are monotone pieces of 1/x^|n|.
   /// pow(x, 0) = [1, 1] for every non-empty x, [0,0] and entire included.
-  /// A negative power of an interval containing 0 is unbounded on that side,
-  /// and entire() when 0 is interior or x = [0, 0].
+  /// A negative power of an interval containing 0 is unbounded there:
+  /// - even n: [1/mag^|n|, +inf] (mag = max |x|; x^-2 is positive on both
+  ///   sides of 0), and entire() for x = [0, 0], where it has no value;
+  /// - odd n: [1/b^|n|, +inf] for x = [0, b], [-inf, -1/|a|^|n|] for
+  ///   x = [a, 0], and entire() when 0 is interior or x = [0, 0].
   friend constexpr interval pow(const interval& x, int n) noexcept {
     if (x.is_empty()) return x;
     if (n == 0) return interval(T(1));
