@@ -67,6 +67,14 @@ target_link_libraries(rangecast_bench_accuracy PRIVATE
 target_compile_definitions(rangecast_bench_accuracy PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
+# bench/false_hits: hits before the surface, with and without refining unproven candidates.
+add_executable(rangecast_bench_false_hits false_hits.cpp)
+set_target_properties(rangecast_bench_false_hits PROPERTIES OUTPUT_NAME false_hits)
+target_link_libraries(rangecast_bench_false_hits PRIVATE
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+target_compile_definitions(rangecast_bench_false_hits PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
 # bench/stability: where point methods and ours fail; writes docs/stability.md and its pictures.
 # One file per concern (stability/*.hpp say which); the cases are the table the stability tests
 # assert.

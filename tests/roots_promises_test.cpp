@@ -158,3 +158,34 @@ TEMPLATE_LIST_TEST_CASE("a piece narrowed below the tolerance is still range tes
     }
   }
 }
+
+TEST_CASE("an unproven candidate is searched again at a finer tolerance before it is reported",
+          "[roots][refinement]") {
+  // (t - 1)^2 + 1e-5 written so that IA overestimates by 2w on a piece of
+  // width w at 1: no root, but a piece of width 1e-4 keeps 0, and f' is
+  // not of one sign there. At 1/64 of the tolerance IA excludes it.
+  const auto f = [](auto t) { return t * t - 2.0 * t + (1 + 1e-5); };
+  root_options o;
+  o.tolerance = 1e-4;
+  const auto once = first_root<interval<double>>(f, 0, 3, o);
+  REQUIRE(once.root);
+  CHECK(str(once.root->status) == "tolerance");
+  o.unproven_refinement = 1.0 / 64;
+  const auto refined = first_root<interval<double>>(f, 0, 3, o);
+  CHECK_FALSE(refined.root);
+  CHECK(refined.stats.inclusion_evaluations() < 3 * once.stats.inclusion_evaluations());
+  CHECK(all_roots<interval<double>>(f, 0, 3, o).roots.empty());
+  // A real double root stays, its enclosure still holding it.
+  const auto g = [](auto t) { return t * t - 2.0 * t + 1.0; };
+  const auto dbl = first_root<interval<double>>(g, 0, 3, o);
+  REQUIRE(dbl.root);
+  CHECK(contains(dbl.root->enclosure, 1.0));
+  CHECK(dbl.root->enclosure.upper() - dbl.root->enclosure.lower() < 1e-4);
+  // A simple root is unaffected: verified at once.
+  const auto simple = first_root<interval<double>>([](auto t) { return t - 1.5; }, 0, 3, o);
+  REQUIRE(simple.root);
+  CHECK(str(simple.root->status) == "verified");
+  // Out of range is refused.
+  o.unproven_refinement = 0;
+  CHECK_THROWS_AS(first_root<interval<double>>(f, 0, 3, o), std::invalid_argument);
+}

@@ -111,6 +111,9 @@ struct render_options {
   ray_domain domain = ray_domain::box;
   double tolerance = 1e-4; ///< root tolerance, relative to the box diagonal
   bool verify = true;      ///< prove hits where it is cheap (see root_options::verify)
+  /// Unproven candidates are searched again at the tolerance times this
+  /// before they become a pixel (see root_options::unproven_refinement).
+  double unproven_refinement = 1.0 / 64;
   std::size_t max_evaluations = std::size_t(1) << 14; ///< per pixel
   /// Beams: a tile pass clears empty space for whole tiles of rays before
   /// each pixel's own search (same answers, far fewer evaluations); false
@@ -331,6 +334,7 @@ inline root_options search_options(const scene& s, const render_options& o) {
   ro.method = o.method;
   ro.narrowing = o.narrowing;
   ro.verify = o.verify;
+  ro.unproven_refinement = o.unproven_refinement;
   ro.uniqueness = false; // a pixel needs its first root proven, not proven alone
   ro.max_evaluations = o.max_evaluations;
   return ro;

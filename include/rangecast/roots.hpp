@@ -99,6 +99,13 @@ struct root_options {
   /// already prove the root; false skips that inclusion there (the renderer
   /// does: a pixel needs its first root, not that it is alone).
   bool uniqueness = true;
+  /// With verify: a candidate at the tolerance that verification could
+  /// neither prove nor exclude (a near miss that IA's overestimation keeps, a
+  /// tangent, a double root) is searched again at the tolerance times this
+  /// factor (in (0, 1]) before it is reported, and the search goes on past
+  /// it if that excludes it. 1 (the default) reports it at once, as the
+  /// paper does; the renderer asks for 1/64 (render_options).
+  double unproven_refinement = 1;
   /// Give up after this many inclusion evaluations (F and G), reporting the
   /// unexplored rest as a root with status budget.
   std::size_t max_evaluations = std::size_t(1) << 16;
@@ -119,7 +126,10 @@ struct root_options {
 ///   to the first point with a sign, and a sign change there proves the
 ///   root (verified, in the widened enclosure). Nothing more is promised:
 ///   with verify off a root may lie just past the piece, within the
-///   tolerance, or nowhere near it.
+///   tolerance, or nowhere near it. With verify, an unproven tolerance
+///   piece is first searched again at the tolerance times
+///   unproven_refinement: what is reported then is the rest of the piece
+///   that search did not exclude, t the midpoint of its first finer piece.
 template <std::floating_point T>
 struct root_estimate {
   T t;                   ///< the estimate, inside the enclosure

@@ -500,6 +500,9 @@ public:
     if (!(options.tolerance >= 0))
       throw std::invalid_argument("root search: the tolerance must be >= 0, got " +
                                   std::to_string(options.tolerance));
+    if (!(options.unproven_refinement > 0 && options.unproven_refinement <= 1))
+      throw std::invalid_argument("root search: unproven_refinement must be in (0, 1], got " +
+                                  std::to_string(options.unproven_refinement));
     stack_.push(a, b);
   }
 
@@ -516,6 +519,11 @@ public:
         stack = {};
         return root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget};
       }
+
+      // Inside a piece under refinement (an unproven candidate being
+      // searched again), the tighter tolerance.
+      if (!(hi <= refine_hi_)) refine_hi_ = -inf;
+      const T tolerance = hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
 
       // 1. The range test: no zero in F means no root in the piece.
       const unsigned clips = domain_clips;
@@ -543,7 +551,7 @@ public:
 
       // 2. Small enough, or not splittable: a candidate.
       const T m = std::midpoint(lo, hi);
-      const bool small = hi - lo < T(opt_.tolerance);
+      const bool small = hi - lo < tolerance;
       if (small || !(lo < m && m < hi)) {
         // Narrowed down to a candidate from a piece that was none: the
         // narrowed piece gets an inclusion of its own, which may exclude it
@@ -551,7 +559,7 @@ public:
         // piece's end, where f is nowhere near it).
         if (lo != piece_lo || hi != piece_hi) {
           const T piece_m = std::midpoint(piece_lo, piece_hi);
-          if (!(piece_hi - piece_lo < T(opt_.tolerance)) && piece_lo < piece_m && piece_m < piece_hi) {
+          if (!(piece_hi - piece_lo < tolerance) && piece_lo < piece_m && piece_m < piece_hi) {
             stack.push(lo, hi);
             continue;
           }
@@ -568,6 +576,22 @@ public:
         }
         const auto r = points_.candidate(
             lo, hi, small ? root_status::tolerance : root_status::resolution, continuous);
+        // Neither proven nor excluded: search the piece again at the tighter
+        // tolerance first (once: not inside a piece already refined).
+        if (r && r->status == root_status::tolerance && opt_.verify &&
+            opt_.unproven_refinement < 1 && refine_hi_ == -inf && lo < m && m < hi) {
+          refine_hi_ = hi;
+          refined_tolerance_ = T(opt_.tolerance * opt_.unproven_refinement);
+          stack.push(m, hi);
+          stack.push(lo, m);
+          ++stats_.subdivisions;
+          continue;
+        }
+        // Unproven inside a refined piece: the rest of that piece, whose
+        // roots the refinement did not exclude, with the finer estimate.
+        if (r && r->status != root_status::verified && refine_hi_ != -inf)
+          return root_estimate<T>{r->t, interval<T>(r->enclosure.lower(), refine_hi_),
+                                  root_status::tolerance};
         if (r) return r;
         continue;
       }
@@ -622,6 +646,8 @@ private:
   point_stage<point> points_;
   root_stats& stats_ = points_.stats();
   piece_stack<T> stack_;
+  T refine_hi_ = -inf;      // the end of the piece under refinement (-inf: none)
+  T refined_tolerance_ = 0; // the tolerance inside it
   // One symbol for t serves every piece: forms of different pieces never meet.
   decltype(input_symbol<X>(0)) t_symbol_ = input_symbol<X>(0);
 };

@@ -1,0 +1,103 @@
+// bench/false_hits: hits reported well before the surface (or where there is
+// none), and what it costs to avoid them. For every Table 1 surface and
+// arithmetic at the renderer's defaults (pure, narrowing, verification,
+// beams, tolerance 1e-4 of the box diagonal), with the refinement of
+// unproven candidates off (1, the paper's behaviour) and on (the default):
+// the pixels hit before the reference's first crossing by more than 1% of
+// the diagonal ("early"), hit where the reference proves a miss
+// ("phantom"), the inclusion evaluations per pixel and the time per image.
+//
+// The reference is reduced AA with interval Newton at 1e-12, verification
+// on; its unproven pixels are left out.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <rangecast/raycast.hpp>
+#include <rangecast/surfaces.hpp>
+
+#include "machine.hpp"
+#include "measure.hpp"
+
+using namespace rangecast;
+
+namespace {
+
+bool proven(pixel_status s) { return s == pixel_status::miss || s == pixel_status::verified; }
+
+struct counts {
+  std::size_t early = 0, phantom = 0, unproven = 0;
+};
+
+counts false_hits(const frame& h, const frame& reference, double diagonal) {
+  counts c;
+  for (std::size_t k = 0; k < h.status.size(); ++k) {
+    if (h.status[k] == pixel_status::tolerance || h.status[k] == pixel_status::resolution)
+      ++c.unproven;
+    if (!proven(reference.status[k]) || h.status[k] == pixel_status::miss) continue;
+    if (reference.status[k] == pixel_status::miss)
+      ++c.phantom;
+    else if (h.depth[k] < reference.depth[k] - 0.01 * diagonal)
+      ++c.early;
+  }
+  return c;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"False hits (early or phantom) and their cost, per Table 1 surface and arithmetic, "
+               "with and without the refinement of unproven candidates.",
+               "false_hits"};
+  int size = 128, reps = 3;
+  unsigned threads = 1;
+  std::vector<double> refinements = {1.0, 1.0 / 64};
+  app.add_option("--size", size, "Image side in pixels")->capture_default_str();
+  app.add_option("--reps", reps, "Timed repetitions (after one warm-up)")->capture_default_str();
+  app.add_option("-j,--threads", threads, "Render threads")->capture_default_str();
+  app.add_option("--refinements", refinements, "unproven_refinement factors (1: off)");
+  CLI11_PARSE(app, argc, argv);
+
+  bench::print_machine(threads);
+  std::printf("false_hits: %dx%d, %u threads, median of %d after 1 warm-up; the renderer's "
+              "defaults; reference RAA Newton at 1e-12\n\n",
+              size, size, threads, reps);
+  std::printf("| surface | arithmetic | refinement | early | phantom | unproven px | evals/px | "
+              "ms |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+  surfaces::for_each([&](auto surface) {
+    const scene view = surface.view();
+    const double diagonal = view.bounds.diagonal();
+    render_options base;
+    base.width = base.height = size;
+    base.threads = threads;
+    render_options ro = base;
+    ro.arith = arithmetic::raa;
+    ro.method = root_method::hybrid_newton;
+    ro.beams = false;
+    ro.tolerance = 1e-12;
+    const frame reference = render<rounding::outward>(surface, view, ro);
+    for (const arithmetic a : {arithmetic::ia, arithmetic::aa, arithmetic::raa})
+      for (const double refinement : refinements) {
+        render_options o = base;
+        o.arith = a;
+        o.unproven_refinement = refinement;
+        std::vector<double> ms;
+        frame f;
+        for (int rep = -1; rep < reps; ++rep) {
+          f = render<rounding::outward>(surface, view, o);
+          if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
+        }
+        const counts c = false_hits(f, reference, diagonal);
+        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.1f | %.2f |\n",
+                    std::string(surface.title).c_str(), to_string(a),
+                    bench::format("%.4g", refinement).c_str(), c.early, c.phantom, c.unproven,
+                    double(f.totals.inclusion_evaluations()) / double(f.totals.pixels),
+                    bench::median(ms));
+        std::fflush(stdout);
+      }
+  });
+}
