@@ -9,10 +9,16 @@
 //
 // The reference is reduced AA with interval Newton at 1e-12, verification
 // on; its unproven pixels are left out.
-
+//
+// Also issue 14's "mixed" mode, measured without building it into the
+// number types: the surface evaluated on affine forms and, beside them, on
+// the forms' ranges as intervals; where the interval excludes 0 the form is
+// replaced by that interval (so the range test sees the intersection of
+// the two ranges, and narrowing the form where it is kept).
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +32,27 @@
 using namespace rangecast;
 
 namespace {
+
+/// h on forms, with IA's verdict beside: where IA on the forms' ranges
+/// excludes 0, that range (as a form), else the form itself.
+template <class H>
+struct mixed {
+  static constexpr std::string_view name = H::name;
+  static constexpr std::string_view title = H::title;
+  H h;
+  static scene view() { return H::view(); }
+  template <class V>
+  V operator()(const V& x, const V& y, const V& z) const {
+    if constexpr (affine_form<V>) {
+      const V form = h(x, y, z);
+      const auto range = h(to_interval(x), to_interval(y), to_interval(z));
+      if (!contains(range, 0.0)) return V(intersect(range, to_interval(form)));
+      return form;
+    } else {
+      return h(x, y, z);
+    }
+  }
+};
 
 bool proven(pixel_status s) { return s == pixel_status::miss || s == pixel_status::verified; }
 
@@ -99,5 +126,24 @@ int main(int argc, char** argv) {
                     bench::median(ms));
         std::fflush(stdout);
       }
+    // Mixed: AA and RAA with IA's range beside (refinement at its default).
+    for (const arithmetic a : {arithmetic::aa, arithmetic::raa}) {
+      render_options o = base;
+      o.arith = a;
+      const mixed<decltype(surface)> m{surface};
+      std::vector<double> ms;
+      frame f;
+      for (int rep = -1; rep < reps; ++rep) {
+        f = render<rounding::outward>(m, view, o);
+        if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
+      }
+      const counts c = false_hits(f, reference, diagonal);
+      std::printf("| %s | %s mixed | %s | %zu | %zu | %zu | %.1f | %.2f |\n",
+                  std::string(surface.title).c_str(), to_string(a),
+                  bench::format("%.4g", o.unproven_refinement).c_str(), c.early, c.phantom,
+                  c.unproven, double(f.totals.inclusion_evaluations()) / double(f.totals.pixels),
+                  bench::median(ms));
+      std::fflush(stdout);
+    }
   });
 }
