@@ -74,9 +74,9 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
           } else {
             // One G and two or three signs per candidate verified; where an
             // end's sign is hidden by rounding, up to 2 x 17 signs past the
-            // ends and one G more.
+            // ends and one G more; a root AA's form proves costs one G alone.
             CHECK(s.g_evaluations >= 1);
-            CHECK(s.g_evaluations <= s.point_evaluations);
+            if (!affine_form<X>) CHECK(s.g_evaluations <= s.point_evaluations);
             CHECK(s.point_evaluations <= 37 * s.g_evaluations);
           }
         } else {
@@ -106,16 +106,26 @@ TEMPLATE_LIST_TEST_CASE("verification changes no count of the search itself", "[
     INFO(describe<X>(on));
     const auto a = all_roots<X>(cubic_f, 0, 3, on);
     const auto b = all_roots<X>(cubic_f, 0, 3, off);
-    CHECK(a.stats.f_evaluations == b.stats.f_evaluations);
+    // With AA's narrowing a piece narrowed to a candidate gets an inclusion
+    // of its own, unless its form proves the root: verification can only
+    // save evaluations there.
+    const bool saves = affine_form<X> && on.narrowing;
+    if (saves) {
+      CHECK(a.stats.f_evaluations <= b.stats.f_evaluations);
+    } else {
+      CHECK(a.stats.f_evaluations == b.stats.f_evaluations);
+      CHECK(a.stats.max_depth == b.stats.max_depth);
+    }
     CHECK(a.stats.subdivisions == b.stats.subdivisions);
-    CHECK(a.stats.max_depth == b.stats.max_depth);
     if (on.method == root_method::pure) {
       CHECK(b.stats.g_evaluations == 0);
       CHECK(b.stats.point_evaluations == 0);
     }
-    // A first root stops the unverified search no later.
-    CHECK(first_root<X>(cubic_f, 0, 3, off).stats.f_evaluations <=
-          first_root<X>(cubic_f, 0, 3, on).stats.f_evaluations);
+    // A first root stops the unverified search no later (but for the
+    // narrowed pieces' own inclusions).
+    if (!saves)
+      CHECK(first_root<X>(cubic_f, 0, 3, off).stats.f_evaluations <=
+            first_root<X>(cubic_f, 0, 3, on).stats.f_evaluations);
   }
 }
 

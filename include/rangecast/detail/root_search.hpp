@@ -553,17 +553,6 @@ public:
       const T m = std::midpoint(lo, hi);
       const bool small = hi - lo < tolerance;
       if (small || !(lo < m && m < hi)) {
-        // Narrowed down to a candidate from a piece that was none: the
-        // narrowed piece gets an inclusion of its own, which may exclude it
-        // (the parallelogram of 1/(t - 1) far from the pole reaches 0 at a
-        // piece's end, where f is nowhere near it).
-        if (lo != piece_lo || hi != piece_hi) {
-          const T piece_m = std::midpoint(piece_lo, piece_hi);
-          if (!(piece_hi - piece_lo < tolerance) && piece_lo < piece_m && piece_m < piece_hi) {
-            stack.push(lo, hi);
-            continue;
-          }
-        }
         // The form itself may prove a root in the piece it was evaluated on,
         // which narrowing showed to hold no root outside [lo, hi]: no sign
         // test needed.
@@ -572,6 +561,17 @@ public:
             const auto [m0, r0] = center_radius(piece_lo, piece_hi);
             if (proves_sign_change(fx, t_symbol, m0, r0, piece_lo, piece_hi))
               return points_.proven(lo, hi);
+          }
+        }
+        // Else, narrowed down to a candidate from a piece that was none: the
+        // narrowed piece gets an inclusion of its own, which may exclude it
+        // (the parallelogram of 1/(t - 1) far from the pole reaches 0 at a
+        // piece's end, where f is nowhere near it).
+        if (lo != piece_lo || hi != piece_hi) {
+          const T piece_m = std::midpoint(piece_lo, piece_hi);
+          if (!(piece_hi - piece_lo < tolerance) && piece_lo < piece_m && piece_m < piece_hi) {
+            stack.push(lo, hi);
+            continue;
           }
         }
         const auto r = points_.candidate(
