@@ -372,12 +372,13 @@ private:
   RANGECAST_INLINE static constexpr interval checked(T lo, T hi, const interval& x,
                                                      const interval& y = interval()) noexcept {
     if (!(lo <= hi)) [[unlikely]]
-      return settle(lo, hi, x, y);
+      return settle(lo, hi, x.lo_ > x.hi_ || y.lo_ > y.hi_);
     return {lo, hi, raw};
   }
-  [[gnu::cold]] static constexpr interval settle(T lo, T hi, const interval& x,
-                                                 const interval& y) noexcept {
-    if (x.is_empty() || y.is_empty()) return empty();
+  /// By value: operands passed by reference to a call would live in memory
+  /// on the hot path too.
+  [[gnu::cold]] static constexpr interval settle(T lo, T hi, bool empty_operand) noexcept {
+    if (empty_operand) return empty();
     return (lo != lo || hi != hi) ? entire() : empty();
   }
 

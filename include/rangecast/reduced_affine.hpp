@@ -188,7 +188,7 @@ public:
            T(2 * K + 2) * floor_error;
     z.d_ = bound<16>(e);
     if (!(z.d_ >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
-      return settle(z, x, y);
+      z.d_ = settle(z.d_, x.d_, y.d_);
     return z;
   }
 
@@ -222,7 +222,7 @@ public:
       if constexpr (Rounding::encloses) e += eps * (abs_z + x0sq + z.x0_) + T(K + 3) * floor_error;
       z.d_ = bound<12>(e);
       if (!(z.d_ >= 0)) [[unlikely]]
-        return settle(z, x, x);
+        z.d_ = settle(z.d_, x.d_, x.d_);
       return z;
     }
   }
@@ -350,12 +350,10 @@ private:
     return z;
   }
   constexpr bool is_empty_form() const noexcept { return d_ < 0; }
-  /// A result whose d is not >= 0: empty() if an operand is, else z as it
-  /// is (a NaN d reads as entire).
-  [[gnu::cold]] static constexpr reduced_affine
-  settle(const reduced_affine& z, const reduced_affine& x, const reduced_affine& y) noexcept {
-    return x.is_empty_form() || y.is_empty_form() ? empty() : z;
-  }
+  /// The d of a result whose d is not >= 0: -inf (empty) if an operand is
+  /// empty, else d as it is (a NaN d reads as entire). All by value, so that
+  /// no form is taken to memory on the hot path.
+  static constexpr T settle(T d, T x_d, T y_d) noexcept { return x_d < 0 || y_d < 0 ? -inf : d; }
 
   constexpr T abs_sum() const noexcept {
     T s = 0;
@@ -391,7 +389,7 @@ private:
     if constexpr (Rounding::encloses) d += eps * (abs_z + std::abs(z.x0_));
     z.d_ = bound<K + 5>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // -inf: an empty operand; NaN: maybe empty + entire
-      return settle(z, x, y);
+      z.d_ = settle(z.d_, x.d_, y.d_);
     return z;
   }
 
@@ -411,7 +409,7 @@ private:
       d += eps * (abs_z + std::abs(z.x0_) + d) + T(K + 1) * floor_error;
     z.d_ = bound<10>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
-      return settle(z, x, x);
+      z.d_ = settle(z.d_, x.d_, x.d_);
     return z;
   }
 
