@@ -13,6 +13,8 @@ set(rangecast_test_files
   interval_known_test        1
   interval_edge_test         2
   interval_random_test       4
+  empty_set_test             2
+  qualified_calls_test       2
   affine_test                2
   dual_test                  2
   io_test                    1
@@ -24,6 +26,7 @@ set(rangecast_test_files
   shared_api_reduced_test    12
   roots_first_test           1
   roots_edge_test            1
+  roots_promises_test        1
   roots_domain_test          1
   roots_all_test             1
   roots_termination_test     2
@@ -49,7 +52,7 @@ set(rangecast_test_files
 set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number types' tests")
 set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test
-  interval_random_test affine_test dual_test io_test headers_test shared_api_interval_test
+  interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test)
 
 set(rangecast_test_sources)

@@ -52,8 +52,13 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
         CHECK(calls == s.f_evaluations + s.g_evaluations + s.point_evaluations);
         CHECK(s.inclusion_evaluations() == s.f_evaluations + s.g_evaluations);
         CHECK(s.f_evaluations >= 1);
-        // Every piece popped is evaluated; all_roots pops every piece.
-        if (all) {
+        // Every piece popped is evaluated; all_roots pops every piece. AA's
+        // narrowing may shrink a piece to a candidate, which then gets an
+        // inclusion of its own.
+        if (all && affine_form<X> && o.narrowing) {
+          CHECK(s.f_evaluations >= 1 + 2 * s.subdivisions);
+          CHECK(s.f_evaluations <= 1 + 3 * s.subdivisions + 2);
+        } else if (all) {
           CHECK(s.f_evaluations == 1 + 2 * s.subdivisions);
         } else {
           CHECK(s.f_evaluations <= 1 + 2 * s.subdivisions);
@@ -67,13 +72,14 @@ TEMPLATE_LIST_TEST_CASE("statistics are consistent", "[roots][stats]", all_types
             CHECK(s.g_evaluations == 0);
             CHECK(s.point_evaluations == 0);
           } else {
-            // One G and two or three signs per candidate verified; a root
-            // that an outward-rounded form proves by its own signs costs
-            // the G (uniqueness) and no sign.
+            // One G and two or three signs per candidate verified; where an
+            // end's sign is hidden by rounding, up to 2 x 17 signs past the
+            // ends and one G more; a root that an outward-rounded form proves
+            // by its own signs costs one G alone.
             CHECK(s.g_evaluations >= 1);
             if (!affine_form<X> || !X::rounding_type::encloses)
-              CHECK(2 * s.g_evaluations <= s.point_evaluations);
-            CHECK(s.point_evaluations <= 3 * s.g_evaluations);
+              CHECK(s.g_evaluations <= s.point_evaluations);
+            CHECK(s.point_evaluations <= 37 * s.g_evaluations);
           }
         } else {
           CHECK(s.g_evaluations > 0);
@@ -102,16 +108,26 @@ TEMPLATE_LIST_TEST_CASE("verification changes no count of the search itself", "[
     INFO(describe<X>(on));
     const auto a = all_roots<X>(cubic_f, 0, 3, on);
     const auto b = all_roots<X>(cubic_f, 0, 3, off);
-    CHECK(a.stats.f_evaluations == b.stats.f_evaluations);
+    // With AA's narrowing a piece narrowed to a candidate gets an inclusion
+    // of its own, unless its form proves the root: verification can only
+    // save evaluations there.
+    const bool saves = affine_form<X> && on.narrowing;
+    if (saves) {
+      CHECK(a.stats.f_evaluations <= b.stats.f_evaluations);
+    } else {
+      CHECK(a.stats.f_evaluations == b.stats.f_evaluations);
+      CHECK(a.stats.max_depth == b.stats.max_depth);
+    }
     CHECK(a.stats.subdivisions == b.stats.subdivisions);
-    CHECK(a.stats.max_depth == b.stats.max_depth);
     if (on.method == root_method::pure) {
       CHECK(b.stats.g_evaluations == 0);
       CHECK(b.stats.point_evaluations == 0);
     }
-    // A first root stops the unverified search no later.
-    CHECK(first_root<X>(cubic_f, 0, 3, off).stats.f_evaluations <=
-          first_root<X>(cubic_f, 0, 3, on).stats.f_evaluations);
+    // A first root stops the unverified search no later (but for the
+    // narrowed pieces' own inclusions).
+    if (!saves)
+      CHECK(first_root<X>(cubic_f, 0, 3, off).stats.f_evaluations <=
+            first_root<X>(cubic_f, 0, 3, on).stats.f_evaluations);
   }
 }
 
