@@ -347,7 +347,8 @@ tape_row make_tape_row(const char* surface, const char* number, double target) {
 template <class Surface>
 void add_tape_rows(std::vector<tape_row>& rows, const char* surface) {
   rows.push_back(make_tape_row<rangecast::interval<double>, Surface>(surface, "interval", 1.5));
-  rows.push_back(make_tape_row<rangecast::reduced_affine<double>, Surface>(surface, "reduced", 1.5));
+  rows.push_back(
+      make_tape_row<rangecast::reduced_affine<double>, Surface>(surface, "reduced", 1.5));
   rows.push_back(make_tape_row<double, Surface>(surface, "double", 2.0));
 }
 

@@ -107,43 +107,34 @@ int main(int argc, char** argv) {
     ro.beams = false;
     ro.tolerance = 1e-12;
     const frame reference = render<rounding::outward>(surface, view, ro);
+    // Renders h at o, reps times after a warm-up, and prints its row.
+    const auto row = [&](const auto& h, const render_options& o, const std::string& label) {
+      std::vector<double> ms;
+      frame f;
+      for (int rep = -1; rep < reps; ++rep) {
+        f = render<rounding::outward>(h, view, o);
+        if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
+      }
+      const counts c = false_hits(f, reference, diagonal);
+      std::printf("| %s | %s | %s | %zu | %zu | %zu | %.1f | %.2f |\n",
+                  std::string(surface.title).c_str(), label.c_str(),
+                  bench::format("%.4g", o.unproven_refinement).c_str(), c.early, c.phantom,
+                  c.unproven, double(f.totals.inclusion_evaluations()) / double(f.totals.pixels),
+                  bench::median(ms));
+      std::fflush(stdout);
+    };
     for (const arithmetic a : {arithmetic::ia, arithmetic::aa, arithmetic::raa})
       for (const double refinement : refinements) {
         render_options o = base;
         o.arith = a;
         o.unproven_refinement = refinement;
-        std::vector<double> ms;
-        frame f;
-        for (int rep = -1; rep < reps; ++rep) {
-          f = render<rounding::outward>(surface, view, o);
-          if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
-        }
-        const counts c = false_hits(f, reference, diagonal);
-        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.1f | %.2f |\n",
-                    std::string(surface.title).c_str(), to_string(a),
-                    bench::format("%.4g", refinement).c_str(), c.early, c.phantom, c.unproven,
-                    double(f.totals.inclusion_evaluations()) / double(f.totals.pixels),
-                    bench::median(ms));
-        std::fflush(stdout);
+        row(surface, o, to_string(a));
       }
     // Mixed: AA and RAA with IA's range beside (refinement at its default).
     for (const arithmetic a : {arithmetic::aa, arithmetic::raa}) {
       render_options o = base;
       o.arith = a;
-      const mixed<decltype(surface)> m{surface};
-      std::vector<double> ms;
-      frame f;
-      for (int rep = -1; rep < reps; ++rep) {
-        f = render<rounding::outward>(m, view, o);
-        if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
-      }
-      const counts c = false_hits(f, reference, diagonal);
-      std::printf("| %s | %s mixed | %s | %zu | %zu | %zu | %.1f | %.2f |\n",
-                  std::string(surface.title).c_str(), to_string(a),
-                  bench::format("%.4g", o.unproven_refinement).c_str(), c.early, c.phantom,
-                  c.unproven, double(f.totals.inclusion_evaluations()) / double(f.totals.pixels),
-                  bench::median(ms));
-      std::fflush(stdout);
+      row(mixed<decltype(surface)>{surface}, o, std::string(to_string(a)) + " mixed");
     }
   });
 }

@@ -2,9 +2,9 @@
 // needed); exits 0 only when the answers are right.
 #include <cmath>
 #include <iostream>
-#include <rangecast/io.hpp>
 #include <rangecast/affine.hpp>
 #include <rangecast/expression.hpp>
+#include <rangecast/io.hpp>
 #include <rangecast/roots.hpp>
 
 int main() {
