@@ -261,7 +261,7 @@ public:
       // Each product and sum errs by u|result|; the shared sums by n u sum|x_i y_i|.
       e += eps * (rounded + z.abs_ + std::abs(x0y0) + std::abs(z.x0_) +
                   T(shared_count + 2) * shared_abs) +
-           T(2 * N + 2) * tiny;
+           T(2 * N + 2) * floor_error;
     }
     if (!(e >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
       if (x.is_empty_form() || y.is_empty_form()) return empty();
@@ -291,7 +291,7 @@ public:
       z.x0_ = x0sq + half_r2;
       z.d_ = 0;
       T e = half_r2 + std::abs(two_x0) * x.d_;
-      if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * tiny;
+      if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * floor_error;
       if (!(e >= 0)) [[unlikely]]
         if (x.is_empty_form()) return empty();
       z.add_new_error(bound<12>(e));
@@ -459,8 +459,11 @@ private:
     else
       return v;
   }
-  /// The absolute error of a product that underflows: half the smallest subnormal.
-  static constexpr T tiny = std::numeric_limits<T>::denorm_min();
+  /// The absolute error of a product that underflows is at most half the
+  /// smallest subnormal; the bound uses the smallest normal number instead:
+  /// far too big to matter, and no subnormal operand, which some CPUs
+  /// handle in microcode a hundred times slower (with FMA, on every add).
+  static constexpr T floor_error = std::numeric_limits<T>::min();
 
   /// Appends e (a bound) to the form: a fresh symbol while there is room
   /// (full AA), else into the condensed term (reduced AA).
@@ -587,7 +590,7 @@ private:
     z.abs_ = abs_sum;
     z.x0_ = Divide ? x.x0_ / c : x.x0_ * c;
     T d = Divide ? x.d_ / std::abs(c) : x.d_ * std::abs(c);
-    if constexpr (Rounding::encloses) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * tiny;
+    if constexpr (Rounding::encloses) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * floor_error;
     z.d_ = bound<10>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
       if (x.is_empty_form()) return empty();
@@ -623,7 +626,7 @@ private:
     z.d_ = 0;
     T e = rad(residual) + std::abs(alpha) * x.d_;
     if constexpr (Rounding::encloses)
-      e += eps * (abs_sum + std::abs(ax0) + std::abs(z.x0_)) + T(N + 2) * tiny;
+      e += eps * (abs_sum + std::abs(ax0) + std::abs(z.x0_)) + T(N + 2) * floor_error;
     z.add_new_error(bound<10>(e));
     return z;
   }
