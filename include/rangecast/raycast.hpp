@@ -194,8 +194,11 @@ struct image_plane {
   double v(int j) const noexcept { return (1.0 - 2.0 * (j + 0.5) / height) * half; }
 
   /// The unit direction of the ray through the centre of pixel (i, j).
-  glm::dvec3 direction(int i, int j) const noexcept {
-    return glm::normalize(forward + u(i) * right + v(j) * up);
+  glm::dvec3 direction(int i, int j) const noexcept { return direction(u(i), v(j)); }
+  /// The same from the pixel's u(i) and v(j), where a loop has them already
+  /// (the same bits: u and v are pure functions of i and j).
+  glm::dvec3 direction(double u_i, double v_j) const noexcept {
+    return glm::normalize(forward + u_i * right + v_j * up);
   }
 
   glm::dvec3 forward, right, up;
@@ -483,15 +486,22 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
             for (int i = t.i0; i < t.i1; ++i) {
               beam_ray& r =
                   rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
-              r.dir = plane.direction(i, j);
+              r.dir = plane.direction(us[std::size_t(i)], vs[std::size_t(j)]);
               if (!ray_domain_of(s, o, far, r.dir, r.t0, r.t1)) continue;
               // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
               const glm::dvec3 p = r.dir * plane.forward;
               const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
                                                     (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
               r.forward = interval<double>(q - e, q + e);
-              r.s0 = (interval<double>(r.t0) * r.forward).lower();
-              r.s1 = (interval<double>(r.t1) * r.forward).upper();
+              // 0 <= t0 <= t1 and dir . F > 0 (the field of view is below
+              // 180 degrees): one product per end.
+              if (r.forward.lower() > 0) {
+                r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
+                r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
+              } else {
+                r.s0 = (interval<double>(r.t0) * r.forward).lower();
+                r.s1 = (interval<double>(r.t1) * r.forward).upper();
+              }
             }
           beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
                                vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,

@@ -23,6 +23,7 @@
 #include <limits>
 #include <span>
 #include <tuple>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -169,6 +170,12 @@ private:
     const double share = double(evaluations_ - before) / active;
     const bool done = s >= s_b;
     const bool smallest = t.width() <= settings_.smallest && t.height() <= settings_.smallest;
+    bool narrow_pixels = false;
+    if constexpr (!interval_number<B>)
+      if (smallest && !done && last_.valid) {
+        prepare_band(t);
+        narrow_pixels = band_.valid;
+      }
     for (int j = t.j0; j < t.j1; ++j)
       for (int i = t.i0; i < t.i1; ++i) {
         beam_ray& r = ray(i, j);
@@ -176,8 +183,7 @@ private:
         r.front = s;
         r.reach = reach;
         r.level = std::uint8_t(level);
-        if constexpr (!interval_number<B>)
-          if (smallest && !done && last_.valid && r.active()) narrow_pixel(r, i, j);
+        if (narrow_pixels && r.active()) narrow_pixel(r, t, i, j);
       }
     if (done || smallest) return;
     const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
@@ -220,47 +226,72 @@ private:
     return std::min(s, s_end);
   }
 
-  /// A pixel's own part of the last chunk its tile could not exclude: with
+  /// A pixel's own part of the last chunk its tile could not exclude. With
   /// e_u and e_v fixed at its ray, |f0 + fs e_s + fu e_u + fv e_v| <= R (the
   /// other symbols' radius) bounds e_s for that ray alone, as the paper's
-  /// parallelogram does for one ray: its front moves to where that starts,
-  /// its reach to where it ends (past the chunk if it holds no root there).
-  void narrow_pixel(beam_ray& r, int i, int j) const {
-    using out = rounding::outward;
+  /// parallelogram does for one ray. In depth s = sc + sr e_s that band is
+  ///   s = A - Du (u - uc) - Dv (v - vc) +- W,
+  /// with K = sr / fs, A = sc - K f0, Du = K fu / ur, Dv = K fv / vr and
+  /// W = |K| R: a constant, a term per column and a term per row. The tile
+  /// encloses those once (pixel_band, in interval arithmetic); each pixel
+  /// then adds three bounds per side, rounded outward, where a per-pixel
+  /// parallelogram took two dozen roundings and six divisions (a tenth of a
+  /// Sphere frame). Its front moves to where the band starts, its reach to
+  /// where it ends (past the chunk if the band misses it).
+  struct pixel_band {
+    double lo = 0, hi = 0;                                    ///< A -+ W, enclosed
+    std::vector<double> column_lo, column_hi, row_lo, row_hi; ///< -Du (u - uc), -Dv (v - vc)
+    bool valid = false;
+  };
+
+  /// The band of the last chunk over the pixels of t; invalid where the
+  /// chunk's form does not depend on depth (fs = 0) or K overflows.
+  void prepare_band(const pixel_tile& t) {
+    using safe = interval<double>;
     const chunk_form& c = last_;
+    pixel_band& b = band_;
+    b.valid = false;
     const double fs = c.f.coefficient(c.symbols[0]), fu = c.f.coefficient(c.symbols[1]),
                  fv = c.f.coefficient(c.symbols[2]);
     if (!(fs != 0 && std::abs(fs) < inf && std::abs(fu) < inf && std::abs(fv) < inf)) return;
-    // The ray's e_u and e_v, and g = f0 + fu e_u + fv e_v, as [lo, hi].
-    const auto position = [](double x, double centre, double radius, double& lo, double& hi) {
-      if (radius == 0) {
-        lo = hi = 0;
-        return;
+    const safe k = safe(c.sr) / safe(fs);
+    if (!k.is_bounded()) return;
+    const safe a = safe(c.sc) - k * safe(c.f.center()), w = abs(k) * safe(rest_radius(c));
+    const safe lo = a - w, hi = a + w;
+    if (!lo.is_bounded() || !hi.is_bounded()) return;
+    b.lo = lo.lower();
+    b.hi = hi.upper();
+    // One axis: -K f_axis / radius (x - centre) for each pixel's x; 0 for a
+    // single column or row (radius 0: every x is the centre).
+    const auto axis = [&k](double f, double centre, double radius, const double* x, int from,
+                           int to, std::vector<double>& out_lo, std::vector<double>& out_hi) {
+      out_lo.assign(std::size_t(to - from), 0.0);
+      out_hi.assign(std::size_t(to - from), 0.0);
+      if (radius == 0 || f == 0) return true;
+      const safe d = -(k * safe(f) / safe(radius));
+      for (int n = from; n < to; ++n) {
+        const safe term = d * (safe(x[n]) - safe(centre));
+        if (!term.is_bounded()) return false;
+        out_lo[std::size_t(n - from)] = term.lower();
+        out_hi[std::size_t(n - from)] = term.upper();
       }
-      lo = std::max(-1.0, out::down(out::down(x - centre) / radius));
-      hi = std::min(1.0, out::up(out::up(x - centre) / radius));
+      return true;
     };
-    const auto scaled = [](double k, double lo, double hi, double& a, double& b) {
-      a = k >= 0 ? out::down(k * lo) : out::down(k * hi);
-      b = k >= 0 ? out::up(k * hi) : out::up(k * lo);
-    };
-    double eu_lo, eu_hi, ev_lo, ev_hi, ua, ub, va, vb;
-    position(u_[i], c.uc, c.ur, eu_lo, eu_hi);
-    position(v_[j], c.vc, c.vr, ev_lo, ev_hi);
-    scaled(fu, eu_lo, eu_hi, ua, ub);
-    scaled(fv, ev_lo, ev_hi, va, vb);
-    const double f0 = c.f.center(), rest = rest_radius(c);
-    // |g + fs e_s| <= rest: e_s in [(-rest - g_hi) / fs, (rest - g_lo) / fs] (fs > 0).
-    const double g_lo = out::down(out::down(f0 + ua) + va), g_hi = out::up(out::up(f0 + ub) + vb);
-    const double a = out::down(-rest - g_hi), b = out::up(rest - g_lo);
-    const double e_lo = std::max(-1.0, fs > 0 ? out::down(a / fs) : out::down(b / fs));
-    const double e_hi = std::min(1.0, fs > 0 ? out::up(b / fs) : out::up(a / fs));
-    double lo = c.s1, hi = c.s1; // no root of this ray in the chunk: past it
-    if (e_lo <= e_hi) {
-      lo = std::max(c.s0, out::down(c.sc + out::down(c.sr * e_lo)));
-      hi = std::min(c.s1, out::up(c.sc + out::up(c.sr * e_hi)));
-    }
-    if (hi < r.front) return; // what is left of the chunk is proven empty already
+    b.valid = axis(fu, c.uc, c.ur, u_, t.i0, t.i1, b.column_lo, b.column_hi) &&
+              axis(fv, c.vc, c.vr, v_, t.j0, t.j1, b.row_lo, b.row_hi);
+  }
+
+  /// Pixel (i, j) of tile t: its front and reach from the band.
+  void narrow_pixel(beam_ray& r, const pixel_tile& t, int i, int j) const {
+    using out = rounding::outward;
+    const chunk_form& c = last_;
+    const pixel_band& b = band_;
+    const std::size_t column = std::size_t(i - t.i0), row = std::size_t(j - t.j0);
+    const double band_lo = out::down(out::down(b.lo + b.column_lo[column]) + b.row_lo[row]);
+    const double band_hi = out::up(out::up(b.hi + b.column_hi[column]) + b.row_hi[row]);
+    double lo = std::max(c.s0, band_lo), hi = std::min(c.s1, band_hi);
+    if (!(lo <= hi)) lo = hi = c.s1; // no root of this ray in the chunk: past it
+    if (hi < r.front) return;        // what is left of the chunk is proven empty already
     r.front = std::max(r.front, lo);
     r.reach = std::max(r.front, hi);
   }
@@ -380,6 +411,7 @@ private:
   std::span<beam_ray> rays_;
   std::size_t evaluations_ = 0;
   chunk_form last_;
+  pixel_band band_;
 };
 
 } // namespace rangecast::detail

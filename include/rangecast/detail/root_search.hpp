@@ -434,25 +434,36 @@ RANGECAST_INLINE std::pair<T, T> center_radius(T lo, T hi) noexcept {
 /// The paper's Section 5: with t = t0 + t1 e on [lo, hi] (t0, t1 from
 /// center_radius) and f = f0 + f1 e + (rest of radius R), a zero needs
 /// |f0 + f1 e| <= R, so e lies in [(-R - f0)/f1, (R - f0)/f1]. Narrows
-/// [lo, hi] to that parallelogram; false: no root in it. Every step rounds
-/// outward whatever X rounds with, so narrowing never loses a root.
+/// [lo, hi] to that parallelogram; false: no root in it. Whatever X rounds
+/// with, the ends are widened outward, so narrowing never loses a root.
+///
+/// The ends are computed in round-to-nearest and widened once, by bounds
+/// of the error of the few operations between the form and them (the
+/// comments give them, u = eps / 2): this runs once per inclusion of every
+/// pixel's search, and a rounding per operation cost twice as much.
 template <affine_form X>
 bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
             typename X::value_type& hi) {
   using T = typename X::value_type;
-  using out = rounding::outward;
-  constexpr T inf = std::numeric_limits<T>::infinity();
+  constexpr T inf = std::numeric_limits<T>::infinity(), eps = std::numeric_limits<T>::epsilon();
+  constexpr T floor = std::numeric_limits<T>::min(); // above any underflow error
   const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
   if (!(std::abs(f0) < inf && std::abs(f1) < inf && r < inf) || f1 == 0) return true;
-  const T a = out::down(-r - f0), b = out::up(r - f0);
-  T e_lo = f1 > 0 ? out::down(a / f1) : out::down(b / f1);
-  T e_hi = f1 > 0 ? out::up(b / f1) : out::up(a / f1);
-  e_lo = std::max(e_lo, T(-1));
-  e_hi = std::min(e_hi, T(1));
+  // A sum and a quotient: each end errs by at most 2u|e| + an underflow.
+  T e_lo = (-r - f0) / f1, e_hi = (r - f0) / f1;
+  if (f1 < 0) std::swap(e_lo, e_hi);
+  e_lo -= 2 * eps * std::abs(e_lo) + floor;
+  e_hi += 2 * eps * std::abs(e_hi) + floor;
+  // Clamped so that a NaN (an end that overflowed) narrows nothing.
+  e_lo = e_lo > -1 ? e_lo : T(-1);
+  e_hi = e_hi < 1 ? e_hi : T(1);
   if (!(e_lo <= e_hi)) return false;
+  // m + radius e: a product and a sum, at most u(|m| + 2 radius) + an
+  // underflow off, and the widening's own rounding: twice that covers all.
   const auto [m, radius] = center_radius(lo, hi);
-  const T n_lo = std::max(lo, out::down(m + out::down(radius * e_lo)));
-  const T n_hi = std::min(hi, out::up(m + out::up(radius * e_hi)));
+  const T slack = 2 * eps * (std::abs(m) + 2 * radius) + floor;
+  const T n_lo = std::max(lo, m + radius * e_lo - slack);
+  const T n_hi = std::min(hi, m + radius * e_hi + slack);
   if (!(n_lo <= n_hi)) return false;
   lo = n_lo;
   hi = n_hi;
@@ -465,27 +476,29 @@ bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
 /// e = (lo - m) / radius and (hi - m) / radius enclosed: e = +-1 would be
 /// points just outside the piece, where radius was rounded up. On a piece
 /// where f is continuous (no pole, no domain edge) that proves a root in
-/// [lo, hi], with no evaluation beyond the form's own.
+/// [lo, hi], with no evaluation beyond the form's own. Computed in
+/// round-to-nearest and widened once, as narrow is.
 template <affine_form X>
 bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::value_type m,
                         typename X::value_type radius, typename X::value_type lo,
                         typename X::value_type hi) {
   using T = typename X::value_type;
-  using out = rounding::outward;
-  constexpr T inf = std::numeric_limits<T>::infinity();
+  constexpr T inf = std::numeric_limits<T>::infinity(), eps = std::numeric_limits<T>::epsilon();
+  constexpr T floor = std::numeric_limits<T>::min();
   const T f0 = fx.center(), f1 = fx.coefficient(s), r = fx.radius_excluding(s);
   if (!(radius > 0 && std::abs(f0) < inf && std::abs(f1) < inf && r < inf)) return false;
   // radius >= m - lo and hi - m, so e(lo) lies in [-1, a] and e(hi) in
-  // [b, 1], with a and b a rounding away from -1 and 1.
-  const T a = std::max(T(-1), out::up(out::up(lo - m) / radius));
-  const T b = std::min(T(1), out::down(out::down(hi - m) / radius));
-  // f1 e over those, as [lo, hi] products (each end rounded outward).
-  const T lo_a = f1 >= 0 ? -f1 : out::down(f1 * a), lo_b = f1 >= 0 ? out::up(f1 * a) : -f1;
-  const T hi_a = f1 >= 0 ? out::down(f1 * b) : f1, hi_b = f1 >= 0 ? f1 : out::up(f1 * b);
-  const T at_lo_min = out::down(out::down(f0 + lo_a) - r),
-          at_lo_max = out::up(out::up(f0 + lo_b) + r);
-  const T at_hi_min = out::down(out::down(f0 + hi_a) - r),
-          at_hi_max = out::up(out::up(f0 + hi_b) + r);
+  // [b, 1]. A difference and a quotient: at most 2u|e| + an underflow off,
+  // |e| <= 1; 2 eps covers that and the widening's rounding.
+  const T a = std::max(T(-1), (lo - m) / radius + (2 * eps + floor));
+  const T b = std::min(T(1), (hi - m) / radius - (2 * eps + floor));
+  // f's range at each end, f0 + f1 [e_min, e_max] +- r: a product and two
+  // sums per bound, each within u of a value below |f0| + |f1| + r.
+  const T lo_min = f1 >= 0 ? -f1 : f1 * a, lo_max = f1 >= 0 ? f1 * a : -f1;
+  const T hi_min = f1 >= 0 ? f1 * b : f1, hi_max = f1 >= 0 ? f1 : f1 * b;
+  const T slack = 4 * eps * (std::abs(f0) + std::abs(f1) + r) + floor;
+  const T at_lo_min = f0 + lo_min - r - slack, at_lo_max = f0 + lo_max + r + slack;
+  const T at_hi_min = f0 + hi_min - r - slack, at_hi_max = f0 + hi_max + r + slack;
   return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
 }
 
