@@ -34,14 +34,17 @@ target_compile_definitions(rangecast_bench_speed PRIVATE
 
 # The same arithmetic and render benchmarks built for AVX2 + FMA (x86-64-v3),
 # where the compiler contracts a*b + c into one fused operation: arith-native
-# and speed-native, run beside arith and speed by scripts/readme-results.
+# and speed-native, run beside arith and speed by scripts/readme-results,
+# which names them. Not part of `all`: no test runs them, and their own ray
+# casters (the catalog's are built for the default target) are a tenth of
+# the build.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=x86-64-v3 RANGECAST_HAVE_X86_64_V3)
 if(RANGECAST_HAVE_X86_64_V3)
-  add_executable(rangecast_bench_arith_native arith.cpp)
+  add_executable(rangecast_bench_arith_native EXCLUDE_FROM_ALL arith.cpp)
   target_link_libraries(rangecast_bench_arith_native PRIVATE
     rangecast::raycast rangecast_warnings benchmark::benchmark Boost::headers)
-  add_executable(rangecast_bench_speed_native speed.cpp)
+  add_executable(rangecast_bench_speed_native EXCLUDE_FROM_ALL speed.cpp)
   target_link_libraries(rangecast_bench_speed_native PRIVATE
     rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
   foreach(bench arith speed)
@@ -73,7 +76,7 @@ target_compile_definitions(rangecast_bench_accuracy PRIVATE
 add_executable(rangecast_bench_false_hits false_hits.cpp)
 set_target_properties(rangecast_bench_false_hits PROPERTIES OUTPUT_NAME false_hits)
 target_link_libraries(rangecast_bench_false_hits PRIVATE
-  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+  rangecast_catalog rangecast_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(rangecast_bench_false_hits PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 

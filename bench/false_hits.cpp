@@ -26,6 +26,7 @@
 #include <rangecast/raycast.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include "catalog_render.hpp"
 #include "machine.hpp"
 #include "measure.hpp"
 
@@ -106,13 +107,13 @@ int main(int argc, char** argv) {
     ro.method = root_method::hybrid_newton;
     ro.beams = false;
     ro.tolerance = 1e-12;
-    const frame reference = render<rounding::outward>(surface, view, ro);
-    // Renders h at o, reps times after a warm-up, and prints its row.
-    const auto row = [&](const auto& h, const render_options& o, const std::string& label) {
+    const frame reference = examples::render_catalog(surface.name, ro, rounding_mode::outward);
+    // Renders at o by `render`, reps times after a warm-up, and prints its row.
+    const auto row = [&](const auto& render, const render_options& o, const std::string& label) {
       std::vector<double> ms;
       frame f;
       for (int rep = -1; rep < reps; ++rep) {
-        f = render<rounding::outward>(h, view, o);
+        f = render(o);
         if (rep >= 0) ms.push_back(1e3 * f.totals.seconds);
       }
       const counts c = false_hits(f, reference, diagonal);
@@ -128,13 +129,27 @@ int main(int argc, char** argv) {
         render_options o = base;
         o.arith = a;
         o.unproven_refinement = refinement;
-        row(surface, o, to_string(a));
+        row(
+            [&](const render_options& r) {
+              return examples::render_catalog(surface.name, r, rounding_mode::outward);
+            },
+            o, to_string(a));
       }
-    // Mixed: AA and RAA with IA's range beside (refinement at its default).
-    for (const arithmetic a : {arithmetic::aa, arithmetic::raa}) {
-      render_options o = base;
-      o.arith = a;
-      row(mixed<decltype(surface)>{surface}, o, std::string(to_string(a)) + " mixed");
-    }
+    // Mixed: AA and RAA with IA's range beside (refinement at its default):
+    // the two ray casters of their own that this benchmark compiles.
+    const mixed<decltype(surface)> h{surface};
+    render_options o = base;
+    o.arith = arithmetic::aa;
+    row(
+        [&](const render_options& r) {
+          return render<number_type_t<arithmetic::aa, rounding::outward>>(h, view, r);
+        },
+        o, "aa mixed");
+    o.arith = arithmetic::raa;
+    row(
+        [&](const render_options& r) {
+          return render<number_type_t<arithmetic::raa, rounding::outward>>(h, view, r);
+        },
+        o, "raa mixed");
   });
 }

@@ -13,6 +13,7 @@ set(rangecast_test_files
   interval_known_test        1
   interval_edge_test         2
   interval_random_test       4
+  interval_itf1788_test      1
   empty_set_test             2
   qualified_calls_test       2
   affine_test                2
@@ -51,7 +52,7 @@ set(rangecast_test_files
 # native preset runs them on code built for FMA).
 set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number types' tests")
 set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
-set(rangecast_number_tests rounding_test interval_known_test interval_edge_test
+set(rangecast_number_tests rounding_test interval_known_test interval_edge_test interval_itf1788_test
   interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test)
 
@@ -79,9 +80,12 @@ if(NOT RANGECAST_TEST_SCOPE STREQUAL "numbers")
   rangecast_catalog()
   target_link_libraries(rangecast_tests PRIVATE rangecast_catalog)
 endif()
-# The tests check what the code computes, not how fast: -O2 builds them in
-# three quarters of -O3's time (the benchmarks keep -O3).
-target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O2>)
+# The tests check what the code computes, not how fast: -O1 builds them in
+# half of -O3's time and two thirds of -O2's. Optimised code is tested all
+# the same: the ray casters the catalog and beam tests render with are the
+# renderer's (rangecast_catalog, -O3), and the native preset builds the
+# number types' tests at -O3 for AVX2 + FMA.
+target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 # Tests that share a definition with a benchmark find it in bench/: the
 # stability tests assert the cases of bench/stability/cases.hpp, which the
 # report shows; the beam tests judge frames by bench/agreement.hpp, as
@@ -92,6 +96,9 @@ if(rangecast_bench_sharing_sources)
   set_source_files_properties(${rangecast_bench_sharing_sources} PROPERTIES
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
 endif()
+# The IEEE 1788 test vectors (ITF1788) are read at run time from the source tree.
+set_source_files_properties(interval_itf1788_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RANGECAST_ITF1788_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data/itf1788\"")
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.
