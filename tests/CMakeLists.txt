@@ -27,6 +27,7 @@ set(rangecast_test_files
   shared_api_reduced_test    12
   roots_first_test           1
   roots_edge_test            1
+  roots_narrow_test          5
   roots_promises_test        1
   roots_domain_test          1
   roots_all_test             1
