@@ -1,5 +1,6 @@
 rangecast_find(Catch2)
 rangecast_find(glm)
+rangecast_find(Boost 1.74) # header-only: exact rationals for the narrowing's promises
 rangecast_find(Threads)
 
 # One test binary from many small files (Catch2's own layout): no file
@@ -55,7 +56,8 @@ set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number type
 set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test interval_itf1788_test
   interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
-  shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test)
+  shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test
+  roots_narrow_test)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)
@@ -75,7 +77,8 @@ foreach(i RANGE 0 ${last} 2)
 endforeach()
 
 add_executable(rangecast_tests ${rangecast_test_sources})
-target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads)
+target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads
+  Boost::headers)
 # The catalog and beam tests render with the renderer's own ray casters.
 if(NOT RANGECAST_TEST_SCOPE STREQUAL "numbers")
   rangecast_catalog()

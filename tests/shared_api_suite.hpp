@@ -82,11 +82,12 @@ struct number<rc::dual<Y>> {
 
 /// Input boxes per operation and per Table 1 surface, for every type; each
 /// result is checked at two points. (The whole suite: about 12 s of CPU in
-/// Release, 40 s under ASan/UBSan; lower surface_cases for a dear new type.)
+/// Release, a quarter of the cases under ASan/UBSan; lower surface_cases
+/// for a dear new type.)
 template <class X>
-constexpr long basic_cases = 100000;
+constexpr long basic_cases = 100000 / rctest::sanitizer_divisor;
 template <class X>
-constexpr long surface_cases = 100000;
+constexpr long surface_cases = 100000 / rctest::sanitizer_divisor;
 
 using rctest::rng;
 

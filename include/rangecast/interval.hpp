@@ -191,6 +191,10 @@ public:
   ///   sides of 0), and entire() for x = [0, 0], where it has no value;
   /// - odd n: [1/b^|n|, +inf] for x = [0, b], [-inf, -1/|a|^|n|] for
   ///   x = [a, 0], and entire() when 0 is interior or x = [0, 0].
+  /// A power that overflows counts as the largest double, so its reciprocal's
+  /// bound nearest 0 is about 1/DBL_MAX, not the smallest subnormal: still an
+  /// enclosure, 2^50 ulps wide at x = [DBL_MAX, DBL_MAX], n = -2 (the ITF1788
+  /// test counts these).
   friend constexpr interval pow(const interval& x, int n) noexcept {
     if (x.is_empty()) return x;
     if (n == 0) return interval(T(1));

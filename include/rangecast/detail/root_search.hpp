@@ -461,7 +461,8 @@ bool narrow(const X& fx, typename X::symbol_type s, typename X::value_type& lo,
   // m + radius e: a product and a sum, at most u(|m| + 2 radius) + an
   // underflow off, and the widening's own rounding: twice that covers all.
   const auto [m, radius] = center_radius(lo, hi);
-  const T slack = 2 * eps * (std::abs(m) + 2 * radius) + floor;
+  // (Scaled term by term: the sum of the magnitudes could overflow.)
+  const T slack = 2 * eps * std::abs(m) + 4 * eps * radius + floor;
   const T n_lo = std::max(lo, m + radius * e_lo - slack);
   const T n_hi = std::min(hi, m + radius * e_hi + slack);
   if (!(n_lo <= n_hi)) return false;
@@ -496,7 +497,7 @@ bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::valu
   // sums per bound, each within u of a value below |f0| + |f1| + r.
   const T lo_min = f1 >= 0 ? -f1 : f1 * a, lo_max = f1 >= 0 ? f1 * a : -f1;
   const T hi_min = f1 >= 0 ? f1 * b : f1, hi_max = f1 >= 0 ? f1 : f1 * b;
-  const T slack = 4 * eps * (std::abs(f0) + std::abs(f1) + r) + floor;
+  const T slack = 4 * eps * std::abs(f0) + 4 * eps * std::abs(f1) + 4 * eps * r + floor;
   const T at_lo_min = f0 + lo_min - r - slack, at_lo_max = f0 + lo_max + r + slack;
   const T at_hi_min = f0 + hi_min - r - slack, at_hi_max = f0 + hi_max + r + slack;
   return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
