@@ -135,10 +135,15 @@ endif()
 
 # The package as a user gets it: install + find_package, and add_subdirectory;
 # the number types on a machine without GLM; the headers under -ffast-math.
-add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
-set_tests_properties(package PROPERTIES COST 10)
+# (The sanitize preset turns it off: it checks the packaging, which the
+# release preset does.)
+option(RANGECAST_PACKAGE_TEST "Test the installed package and add_subdirectory" ON)
+if(RANGECAST_PACKAGE_TEST)
+  add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+  set_tests_properties(package PROPERTIES COST 10)
+endif()
 
 # The README's examples still compile and give their answers.
 if(TARGET quickstart)

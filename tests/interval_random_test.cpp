@@ -3,6 +3,7 @@
 #include "catch.hpp"
 
 #include "interval_support.hpp"
+#include "sanitizer.hpp"
 
 // ---------------------------------------------------------------------------
 // Randomized containment against a wider type
@@ -108,7 +109,7 @@ public:
   using IN = interval<T, rounding::none>;
   using B = bounds<T>;
 
-  static constexpr std::size_t cases = 100'000;
+  static constexpr std::size_t cases = 100'000 / rctest::sanitizer_divisor;
   /// Only a wider reference can see the none policy's rounding errors.
   static constexpr bool reference_is_wider =
       std::numeric_limits<W>::digits > std::numeric_limits<T>::digits;

@@ -10,6 +10,7 @@
 #include "catch.hpp"
 
 #include "roots_support.hpp"
+#include "sanitizer.hpp"
 
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -614,7 +615,7 @@ TEST_CASE("narrow keeps every t of the exact parallelogram, on random forms", "[
   sign_tally signs;
   gen g(20240611);
   const noise_symbol s = noise_symbol::fresh();
-  const int n = 250000;
+  const int n = 250000 / int(rctest::sanitizer_divisor);
   for (int i = 0; i < n; ++i) {
     const auto [lo, hi] = random_piece(g);
     const auto [m, radius] = center_radius(lo, hi);
@@ -785,7 +786,7 @@ TEST_CASE("proves_sign_change proves only exact sign changes, at the edges too",
   sign_tally tally;
   gen g(31337);
   const noise_symbol s = noise_symbol::fresh();
-  const int n = 120000;
+  const int n = 120000 / int(rctest::sanitizer_divisor);
   std::size_t skipped = 0;
   for (int i = 0; i < n; ++i) {
     // One-point pieces too: with a radius > 0 given (other_center), both

@@ -8,27 +8,12 @@
 #include <array>
 #include <cstdint>
 
+#include "sanitizer.hpp"
+
 #include <rangecast/scalar.hpp>
 #include <rangecast/surfaces.hpp>
 
 namespace rctest {
-
-/// What the randomized loops divide their case counts by: 4 under
-/// AddressSanitizer, whose build (-O0, the cheapest to compile) runs them
-/// ten times slower; 1 otherwise. The release build runs every case; the
-/// sanitizers look for memory errors and undefined behaviour, which a
-/// quarter of the cases reach as well.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr long sanitizer_divisor = 4;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr long sanitizer_divisor = 4;
-#else
-inline constexpr long sanitizer_divisor = 1;
-#endif
-#else
-inline constexpr long sanitizer_divisor = 1;
-#endif
 
 /// xoshiro256++ seeded by splitmix64: the same sequence on every platform,
 /// unlike the standard library's distributions, and cheap.
