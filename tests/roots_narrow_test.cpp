@@ -837,10 +837,6 @@ TEST_CASE("proves_sign_change proves only exact sign changes, at the edges too",
 
 // ---- the public path: first_root at tolerance 0 ----
 
-namespace {
-using outward_types = std::tuple<interval<double>, reduced_affine<double>, affine<double, 16>>;
-}
-
 TEMPLATE_LIST_TEST_CASE("first_root at tolerance 0 holds roots at extreme magnitudes",
                         "[roots][narrow]", outward_types) {
   // Every root below is a double, so "the enclosure holds it" is exact.

@@ -9,8 +9,6 @@
 
 namespace {
 
-using outward_types = std::tuple<interval<double>, reduced_affine<double>, affine<double, 16>>;
-
 /// The root of t^3 - 2t - 5 (Wallis), by Newton in long double.
 long double wallis_root() {
   long double t = 2;

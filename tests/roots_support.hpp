@@ -53,6 +53,8 @@ using all_types =
                affine<double, 16>, affine<double, 16, rounding::none>, interval<float>>;
 using affine_types =
     std::tuple<reduced_affine<double>, affine<double, 16>, affine<double, 16, rounding::none>>;
+/// The types whose enclosures hold against the exact result.
+using outward_types = std::tuple<interval<double>, reduced_affine<double>, affine<double, 16>>;
 
 constexpr std::array<root_method, 4> methods = {root_method::pure, root_method::hybrid_bisection,
                                                 root_method::hybrid_brent,

@@ -291,7 +291,8 @@ public:
       z.x0_ = x0sq + half_r2;
       z.d_ = 0;
       T e = half_r2 + std::abs(two_x0) * x.d_;
-      if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * floor_error;
+      if constexpr (Rounding::encloses)
+        e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * floor_error;
       if (!(e >= 0)) [[unlikely]]
         if (x.is_empty_form()) return empty();
       z.add_new_error(bound<12>(e));
@@ -590,7 +591,8 @@ private:
     z.abs_ = abs_sum;
     z.x0_ = Divide ? x.x0_ / c : x.x0_ * c;
     T d = Divide ? x.d_ / std::abs(c) : x.d_ * std::abs(c);
-    if constexpr (Rounding::encloses) d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * floor_error;
+    if constexpr (Rounding::encloses)
+      d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * floor_error;
     z.d_ = bound<10>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
       if (x.is_empty_form()) return empty();

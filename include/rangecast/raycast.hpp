@@ -493,15 +493,11 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
               const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
                                                     (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
               r.forward = interval<double>(q - e, q + e);
-              // 0 <= t0 <= t1 and dir . F > 0 (the field of view is below
-              // 180 degrees): one product per end.
-              if (r.forward.lower() > 0) {
-                r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
-                r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
-              } else {
-                r.s0 = (interval<double>(r.t0) * r.forward).lower();
-                r.s1 = (interval<double>(r.t1) * r.forward).upper();
-              }
+              // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far
+              // above its enclosure's width for any field of view below
+              // 180 degrees (check(scene)): one product per end.
+              r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
+              r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
             }
           beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
                                vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,
