@@ -51,13 +51,17 @@ set(rangecast_test_files
   stability_cancellation_test 7)
 
 # RANGECAST_TEST_SCOPE=numbers keeps the number types' tests only (the
-# native preset runs them on code built for FMA).
-set(RANGECAST_TEST_SCOPE all CACHE STRING "all, or numbers: only the number types' tests")
-set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers)
+# native preset runs them on code built for FMA); renders keeps those that
+# render with the catalog's ray casters (the tools preset runs them on the
+# renderer's own -O3 code, every other test runs under the sanitizers).
+set(RANGECAST_TEST_SCOPE all CACHE STRING
+  "all; numbers: only the number types' tests; renders: only those that render with the catalog")
+set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers renders)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test interval_itf1788_test
   interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test
   roots_narrow_test)
+set(rangecast_render_tests raycast_catalog_test raycast_beam_test expression_render_test)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)
@@ -68,7 +72,8 @@ foreach(i RANGE 0 ${last} 2)
   math(EXPR j "${i} + 1")
   list(GET rangecast_test_files ${i} name)
   list(GET rangecast_test_files ${j} cost)
-  if(RANGECAST_TEST_SCOPE STREQUAL "numbers" AND NOT name IN_LIST rangecast_number_tests)
+  if((RANGECAST_TEST_SCOPE STREQUAL "numbers" AND NOT name IN_LIST rangecast_number_tests) OR
+     (RANGECAST_TEST_SCOPE STREQUAL "renders" AND NOT name IN_LIST rangecast_render_tests))
     continue()
   endif()
   list(APPEND rangecast_test_sources ${name}.cpp)
@@ -88,8 +93,18 @@ endif()
 # half of -O3's time and two thirds of -O2's. Optimised code is tested all
 # the same: the ray casters the catalog and beam tests render with are the
 # renderer's (rangecast_catalog, -O3), and the native preset builds the
-# number types' tests at -O3 for AVX2 + FMA.
-target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:-O1>)
+# number types' tests at -O2 for AVX2 + FMA (GCC fuses a*b + c from -O2 up
+# only, so the contraction check below needs at least that).
+set(RANGECAST_TEST_OPTIMIZATION -O1 CACHE STRING
+  "The tests' optimisation flag in Release builds (the native preset: -O2)")
+target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:${RANGECAST_TEST_OPTIMIZATION}>)
+# The native preset says the compiler fuses a*b + c there; rounding_test
+# checks that it did, so that preset cannot quietly stop testing contraction.
+option(RANGECAST_TEST_EXPECT_CONTRACTION "The tests assert that a*b + c compiles to a fused multiply-add" OFF)
+if(RANGECAST_TEST_EXPECT_CONTRACTION)
+  set_property(SOURCE rounding_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    RANGECAST_TEST_EXPECT_CONTRACTION=1)
+endif()
 # Tests that share a definition with a benchmark find it in bench/: the
 # stability tests assert the cases of bench/stability/cases.hpp, which the
 # report shows; the beam tests judge frames by bench/agreement.hpp, as

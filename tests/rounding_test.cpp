@@ -208,6 +208,11 @@ TEMPLATE_TEST_CASE("rounding policies: outward steps away, none is the identity"
     static_assert(!rounding_policy<wrong_return_type>);
     static_assert(outward::up(T(1)) == next_up(T(1)));
     static_assert(none::up(T(1)) == T(1));
+    static_assert([] {
+      T lo = 1, hi = 0; // out of order, as an empty set's
+      outward::round_bounds(lo, hi);
+      return lo == next_down(T(1)) && hi == denorm<T>;
+    }()); // the compile-time path
     SUCCEED("static_asserts compiled");
   }
 
@@ -237,8 +242,18 @@ TEMPLATE_TEST_CASE("rounding policies: outward steps away, none is the identity"
     const auto fail = [&](const char* what, T x) {
       if (failures++ == 0) first = std::string(what) + " at " + hex(x);
     };
+    T previous = 0;
     for (int i = 0; i < n; ++i) {
       const T x = source.next();
+      // Both bounds at once (the SSE2 path for double) as one at a time, bit
+      // for bit; pairs of ordinary, tiny, infinite and NaN patterns mixed.
+      T lo = previous, hi = x, lo_none = previous, hi_none = x;
+      outward::round_bounds(lo, hi);
+      none::round_bounds(lo_none, hi_none);
+      if (!same(lo, outward::down(previous)) || !same(hi, outward::up(x)))
+        fail("outward::round_bounds", x);
+      if (!same(lo_none, previous) || !same(hi_none, x)) fail("none::round_bounds", x);
+      previous = x;
       if (!same(outward::down(x), next_down(x))) fail("outward::down", x);
       if (!same(outward::up(x), next_up(x))) fail("outward::up", x);
       if (!same(outward::down_libm(x), next_down(next_down(x)))) fail("outward::down_libm", x);
@@ -257,3 +272,13 @@ TEMPLATE_TEST_CASE("rounding policies: outward steps away, none is the identity"
     CHECK(failures == 0);
   }
 }
+
+#if defined(RANGECAST_TEST_EXPECT_CONTRACTION) && RANGECAST_TEST_EXPECT_CONTRACTION
+TEST_CASE("the native build fuses a*b + c, so its tests run on contracted code", "[rounding]") {
+  // (1 + 2^-30)(1 - 2^-30) = 1 - 2^-60: 1 when rounded, so a*b - 1 is 0 as
+  // two operations and -2^-60 as one fused multiply-add. Volatile: no folding.
+  volatile double va = 1 + 0x1p-30, vb = 1 - 0x1p-30, vc = -1;
+  const double a = va, b = vb, c = vc;
+  CHECK(a * b + c == -0x1p-60);
+}
+#endif

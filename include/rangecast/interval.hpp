@@ -81,23 +81,23 @@ public:
 
   friend RANGECAST_INLINE constexpr interval operator+(const interval& x,
                                                        const interval& y) noexcept {
-    return checked(Rounding::down(x.lo_ + y.lo_), Rounding::up(x.hi_ + y.hi_), x, y);
+    return checked(x.lo_ + y.lo_, x.hi_ + y.hi_, x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x,
                                                        const interval& y) noexcept {
-    return checked(Rounding::down(x.lo_ - y.hi_), Rounding::up(x.hi_ - y.lo_), x, y);
+    return checked(x.lo_ - y.hi_, x.hi_ - y.lo_, x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator+(const interval& x, T c) noexcept {
-    return checked(Rounding::down(x.lo_ + c), Rounding::up(x.hi_ + c), x);
+    return checked(x.lo_ + c, x.hi_ + c, x);
   }
   friend RANGECAST_INLINE constexpr interval operator+(T c, const interval& x) noexcept {
     return x + c;
   }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x, T c) noexcept {
-    return checked(Rounding::down(x.lo_ - c), Rounding::up(x.hi_ - c), x);
+    return checked(x.lo_ - c, x.hi_ - c, x);
   }
   friend RANGECAST_INLINE constexpr interval operator-(T c, const interval& x) noexcept {
-    return checked(Rounding::down(c - x.hi_), Rounding::up(c - x.lo_), x);
+    return checked(c - x.hi_, c - x.lo_, x);
   }
 
   /// [a,b]*[c,d]: by the signs of the factors, the two end products that
@@ -134,12 +134,13 @@ public:
     }
     if (!(lo <= hi)) [[unlikely]]
       return multiply_with_infinities(x, y);
-    return {Rounding::down(lo), Rounding::up(hi), raw};
+    Rounding::round_bounds(lo, hi);
+    return {lo, hi, raw};
   }
   friend RANGECAST_INLINE constexpr interval operator*(const interval& x, T c) noexcept {
     // A constant's sign is known at compile time: one product per bound.
-    if (c > 0 && c < inf) return checked(Rounding::down(x.lo_ * c), Rounding::up(x.hi_ * c), x);
-    if (c < 0 && c > -inf) return checked(Rounding::down(x.hi_ * c), Rounding::up(x.lo_ * c), x);
+    if (c > 0 && c < inf) return checked(x.lo_ * c, x.hi_ * c, x);
+    if (c < 0 && c > -inf) return checked(x.hi_ * c, x.lo_ * c, x);
     return multiply_slow(x, c);
   }
   friend RANGECAST_INLINE constexpr interval operator*(T c, const interval& x) noexcept {
@@ -153,15 +154,15 @@ public:
     if (x.is_empty() || y.is_empty()) return empty();
     if (y.lo_ <= 0 && y.hi_ >= 0) return entire();
     if (y.lo_ > 0) // y positive: small numerators over the large denominator
-      return checked(Rounding::down(x.lo_ >= 0 ? x.lo_ / y.hi_ : x.lo_ / y.lo_),
-                     Rounding::up(x.hi_ >= 0 ? x.hi_ / y.lo_ : x.hi_ / y.hi_), x, y);
-    return checked(Rounding::down(x.hi_ >= 0 ? x.hi_ / y.hi_ : x.hi_ / y.lo_),
-                   Rounding::up(x.lo_ >= 0 ? x.lo_ / y.lo_ : x.lo_ / y.hi_), x, y);
+      return checked(x.lo_ >= 0 ? x.lo_ / y.hi_ : x.lo_ / y.lo_,
+                     x.hi_ >= 0 ? x.hi_ / y.lo_ : x.hi_ / y.hi_, x, y);
+    return checked(x.hi_ >= 0 ? x.hi_ / y.hi_ : x.hi_ / y.lo_,
+                   x.lo_ >= 0 ? x.lo_ / y.lo_ : x.lo_ / y.hi_, x, y);
   }
   friend RANGECAST_INLINE constexpr interval operator/(const interval& x, T c) noexcept {
     // By the sign of c, so that the empty set's bounds stay out of order.
-    if (c > 0) return checked(Rounding::down(x.lo_ / c), Rounding::up(x.hi_ / c), x);
-    if (c < 0) return checked(Rounding::down(x.hi_ / c), Rounding::up(x.lo_ / c), x);
+    if (c > 0) return checked(x.lo_ / c, x.hi_ / c, x);
+    if (c < 0) return checked(x.hi_ / c, x.lo_ / c, x);
     return x.is_empty() ? empty() : entire(); // 0 or NaN
   }
   friend constexpr interval operator/(T c, const interval& x) noexcept { return interval(c) / x; }
@@ -176,10 +177,13 @@ public:
   /// x^2, tight: [-1, 2]^2 = [0, 4], where x*x would give [-2, 4].
   friend RANGECAST_INLINE constexpr interval sqr(const interval& x) noexcept {
     const T a = x.lo_ * x.lo_, b = x.hi_ * x.hi_;
-    // hi * |hi| is hi^2 for x >= 0, and -inf for the empty set (lo = +inf
-    // takes this branch): its bounds stay out of order.
-    if (x.lo_ >= 0) return {nonnegative_down(a), Rounding::up(x.hi_ * std::abs(x.hi_)), raw};
-    if (x.hi_ <= 0) return {nonnegative_down(b), Rounding::up(a), raw};
+    if (x.lo_ >= 0 || x.hi_ <= 0) {
+      // hi * |hi| is hi^2 for x >= 0, and -inf for the empty set (lo = +inf
+      // takes this branch): its bounds stay out of order.
+      T lo = x.lo_ >= 0 ? a : b, hi = x.lo_ >= 0 ? x.hi_ * std::abs(x.hi_) : a;
+      Rounding::round_bounds(lo, hi);
+      return {std::max(T(0), lo), hi, raw};
+    }
     return {T(0), Rounding::up(std::max(a, b)), raw};
   }
 
@@ -207,10 +211,10 @@ public:
     if (n > 0) {
       if (even) {
         const T mig = a >= 0 ? a : (b <= 0 ? -b : T(0));
-        return {pow_down(mig, m), pow_up(std::max(-a, b), m), raw};
+        return pow_nonnegative(mig, std::max(-a, b), m);
       }
-      return {a >= 0 ? pow_down(a, m) : -pow_up(-a, m), b >= 0 ? pow_up(b, m) : -pow_down(-b, m),
-              raw};
+      if (a >= 0) return pow_nonnegative(a, b, m);
+      return {-pow_up(-a, m), b >= 0 ? pow_up(b, m) : -pow_down(-b, m), raw};
     }
     // Negative exponent: x^-m = 1 / x^m on each sign piece of x.
     if (even) {
@@ -369,12 +373,14 @@ private:
   static constexpr raw_tag raw{};
   constexpr interval(T lo, T hi, raw_tag) noexcept : lo_(lo), hi_(hi) {}
 
-  /// Bounds fresh from an operation on x (and y): lo > hi can only come
+  /// Bounds fresh from an operation on x (and y), rounded here (lo down, hi
+  /// up, together) and checked: lo > hi can only come
   /// from an empty operand; a NaN from one (empty + entire) or from
   /// infinite points ([inf, inf] + [-inf, 0]). Empty operands give empty(),
   /// any other NaN entire(): the operands are looked at on this slow path only.
   RANGECAST_INLINE static constexpr interval checked(T lo, T hi, const interval& x,
                                                      const interval& y = interval()) noexcept {
+    Rounding::round_bounds(lo, hi);
     if (!(lo <= hi)) [[unlikely]]
       return settle(lo, hi, x.lo_ > x.hi_ || y.lo_ > y.hi_);
     return {lo, hi, raw};
@@ -391,6 +397,23 @@ private:
     return std::max(T(0), Rounding::down(v));
   }
 
+  /// [lo^m, hi^m] for 0 <= lo <= hi, as {pow_down(lo, m), pow_up(hi, m)}
+  /// bit for bit, the two chains in step: each step rounds both at once.
+  RANGECAST_INLINE static constexpr interval pow_nonnegative(T lo, T hi, unsigned m) noexcept {
+    const auto times = [](T& l, T& h, T l2, T h2) {
+      l *= l2, h *= h2;
+      Rounding::round_bounds(l, h);
+      l = std::max(T(0), l);
+    };
+    for (; !(m & 1); m >>= 1) // start at the lowest set bit: no rounding of 1 * v
+      times(lo, hi, lo, hi);
+    T result_lo = lo, result_hi = hi;
+    for (m >>= 1; m != 0; m >>= 1) {
+      times(lo, hi, lo, hi);
+      if (m & 1) times(result_lo, result_hi, lo, hi);
+    }
+    return {result_lo, result_hi, raw};
+  }
   /// v^m for v >= 0, rounded down (up) at every step: the bound of a product
   /// of non-negative factors is the product of their bounds.
   static constexpr T pow_down(T v, unsigned m) noexcept {

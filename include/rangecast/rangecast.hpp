@@ -17,6 +17,7 @@
 #include "interval.hpp"
 #include "io.hpp"
 #include "raycast.hpp"
+#include "reduced_affine.hpp"
 #include "roots.hpp"
 #include "rounding.hpp"
 #include "scalar.hpp"

@@ -15,6 +15,11 @@
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "detail/config.hpp"
 
@@ -104,6 +109,31 @@ public:
       return next_up(x);
     return x + a * phi<T>;
   }
+  /// Both bounds of one result, lo rounded down and hi up, as down(lo) and
+  /// up(hi) would, bit for bit. With SSE2 (every x86-64) the two share one
+  /// instruction per step: an interval operation's rounding then costs the
+  /// latency of one bound, on the critical path of every evaluation.
+  template <std::floating_point T>
+  RANGECAST_INLINE static constexpr void round_bounds(T& lo, T& hi) noexcept {
+#if defined(__SSE2__)
+    if constexpr (std::same_as<T, double>) {
+      if (!std::is_constant_evaluated()) {
+        const __m128d x = _mm_set_pd(hi, lo);
+        const __m128d a = _mm_andnot_pd(_mm_set1_pd(-0.0), x);
+        const __m128d in_range =
+            _mm_and_pd(_mm_cmpgt_pd(a, _mm_set1_pd(tiny<T>)), _mm_cmplt_pd(a, _mm_set1_pd(inf<T>)));
+        if (_mm_movemask_pd(in_range) == 3) [[likely]] {
+          const __m128d r = _mm_add_pd(x, _mm_mul_pd(a, _mm_set_pd(phi<T>, -phi<T>)));
+          lo = _mm_cvtsd_f64(r);
+          hi = _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
+          return;
+        }
+      }
+    }
+#endif
+    lo = down(lo);
+    hi = up(hi);
+  }
   /// Bounds for libm results (exp, log, sin, cos): glibc documents errors of
   /// up to one ulp for these, so one step could land exactly on the true
   /// value's far side; two steps leave a margin.
@@ -125,6 +155,8 @@ struct none {
   /// the exact real one.
   static constexpr bool encloses = false;
   template <std::floating_point T>
+  RANGECAST_INLINE static constexpr void round_bounds(T&, T&) noexcept {}
+  template <std::floating_point T>
   RANGECAST_INLINE static constexpr T down(T x) noexcept {
     return x;
   }
@@ -144,12 +176,14 @@ struct none {
 
 } // namespace rounding
 
-/// A rounding policy: static down/up maps for exact operations and for libm.
+/// A rounding policy: static down/up maps for exact operations and for libm,
+/// and round_bounds for both bounds of one result.
 template <class R>
-concept rounding_policy = requires(double x) {
+concept rounding_policy = requires(double x, double& lo, double& hi) {
   { R::encloses } -> std::convertible_to<bool>;
   { R::down(x) } -> std::same_as<double>;
   { R::up(x) } -> std::same_as<double>;
+  R::round_bounds(lo, hi);
   { R::down_libm(x) } -> std::same_as<double>;
   { R::up_libm(x) } -> std::same_as<double>;
 };
