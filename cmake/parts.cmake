@@ -51,12 +51,7 @@ function(rangecast_catalog)
     ${PROJECT_SOURCE_DIR}/examples/catalog_render_raa.cpp)
   target_include_directories(rangecast_catalog PUBLIC ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(rangecast_catalog PUBLIC rangecast::raycast PRIVATE rangecast_warnings)
-  # The sanitize preset: the tests render under outward rounding only, and
-  # the casters are optimised where the tests are not (rendering at -O0
-  # under AddressSanitizer would be the slowest test by far).
-  if(RANGECAST_CATALOG_OUTWARD_ONLY)
-    target_compile_definitions(rangecast_catalog PUBLIC RANGECAST_CATALOG_OUTWARD_ONLY)
-  endif()
+  # The tools preset builds everything else at -O1, the casters as release does.
   if(RANGECAST_CATALOG_COMPILE_OPTIONS)
     target_compile_options(rangecast_catalog PRIVATE ${RANGECAST_CATALOG_COMPILE_OPTIONS})
   endif()

@@ -20,20 +20,11 @@ namespace rangecast::examples {
 template <arithmetic A>
 frame render_catalog_as(std::string_view name, const render_options& o) {
   frame out;
-#ifdef RANGECAST_CATALOG_OUTWARD_ONLY
-  if (o.rounding == rounding_mode::none)
-    throw std::invalid_argument("this build's catalog renders under outward rounding only "
-                                "(RANGECAST_CATALOG_OUTWARD_ONLY)");
-#endif
   const bool found = surfaces::visit(name, [&](auto surface) {
     const auto view = surface.view();
-#ifdef RANGECAST_CATALOG_OUTWARD_ONLY
-    out = render<number_type_t<A, rounding::outward>>(surface, view, o);
-#else
     out = o.rounding == rounding_mode::none
               ? render<number_type_t<A, rounding::none>>(surface, view, o)
               : render<number_type_t<A, rounding::outward>>(surface, view, o);
-#endif
   });
   if (!found) throw std::invalid_argument("unknown surface '" + std::string(name) + "'");
   return out;

@@ -53,10 +53,12 @@ set(rangecast_test_files
 # RANGECAST_TEST_SCOPE=numbers keeps the number types' tests only (the
 # native preset runs them on code built for FMA); renders keeps those that
 # render with the catalog's ray casters (the tools preset runs them on the
-# renderer's own -O3 code, every other test runs under the sanitizers).
+# renderer's own -O3 code), without-renders all others (the sanitize preset
+# runs them: the same frames under AddressSanitizer would need the eighteen
+# casters built again, for a fifth of its time).
 set(RANGECAST_TEST_SCOPE all CACHE STRING
-  "all; numbers: only the number types' tests; renders: only those that render with the catalog")
-set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers renders)
+  "all; numbers: the number types' tests; renders: those that render with the catalog; without-renders: the others")
+set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers renders without-renders)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test interval_itf1788_test
   interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test
@@ -73,7 +75,8 @@ foreach(i RANGE 0 ${last} 2)
   list(GET rangecast_test_files ${i} name)
   list(GET rangecast_test_files ${j} cost)
   if((RANGECAST_TEST_SCOPE STREQUAL "numbers" AND NOT name IN_LIST rangecast_number_tests) OR
-     (RANGECAST_TEST_SCOPE STREQUAL "renders" AND NOT name IN_LIST rangecast_render_tests))
+     (RANGECAST_TEST_SCOPE STREQUAL "renders" AND NOT name IN_LIST rangecast_render_tests) OR
+     (RANGECAST_TEST_SCOPE STREQUAL "without-renders" AND name IN_LIST rangecast_render_tests))
     continue()
   endif()
   list(APPEND rangecast_test_sources ${name}.cpp)
@@ -85,7 +88,7 @@ add_executable(rangecast_tests ${rangecast_test_sources})
 target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads
   Boost::headers)
 # The catalog and beam tests render with the renderer's own ray casters.
-if(NOT RANGECAST_TEST_SCOPE STREQUAL "numbers")
+if(RANGECAST_TEST_SCOPE STREQUAL "all" OR RANGECAST_TEST_SCOPE STREQUAL "renders")
   rangecast_catalog()
   target_link_libraries(rangecast_tests PRIVATE rangecast_catalog)
 endif()
@@ -151,7 +154,7 @@ endif()
 # The package as a user gets it: install + find_package, and add_subdirectory;
 # the number types on a machine without GLM; the headers under -ffast-math.
 # (The sanitize preset turns it off: it checks the packaging, which the
-# release preset does.)
+# tools preset does.)
 option(RANGECAST_PACKAGE_TEST "Test the installed package and add_subdirectory" ON)
 if(RANGECAST_PACKAGE_TEST)
   add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
