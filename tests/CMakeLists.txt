@@ -6,8 +6,8 @@ rangecast_find(Threads)
 # One test binary from many small files (Catch2's own layout): no file
 # dominates the build, the two cores compile side by side, and each file is
 # a CTest test of its own, selected by Catch's filename tag. COST is each
-# file's seconds in the sanitizer build, so that ctest -j starts the long
-# ones first.
+# file's seconds in the build that runs it in scripts/test (sanitize; tools
+# for the three render tests), so that ctest -j starts the long ones first.
 set(rangecast_test_files
   # file                     COST
   rounding_test              1
