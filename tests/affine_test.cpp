@@ -269,6 +269,83 @@ TEST_CASE("a result beyond capacity folds into error()", "[affine][capacity]") {
   }
 }
 
+/// The sum of k unit forms on the given symbols, from `first` on: k terms.
+template <class A>
+A on_symbols(const std::vector<noise_symbol>& s, std::size_t first, std::size_t k) {
+  A x(1.0);
+  for (std::size_t i = first; i < first + k; ++i)
+    x = x + A(0.0, double(i + 1), s[i]);
+  return x;
+}
+
+/// Every term of x, as (symbol id, coefficient).
+template <class A>
+std::vector<std::pair<std::uint64_t, double>> terms_of(const A& x) {
+  std::vector<std::pair<std::uint64_t, double>> t;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    t.emplace_back(x.term(i).first.id(), x.term(i).second);
+  return t;
+}
+
+TEMPLATE_TEST_CASE("merges at the capacity's edge, copies and x + c keep every term",
+                   "[affine][capacity]", (affine<double, 4>), (affine<double, 16>),
+                   (affine<double, 16, rounding::none>)) {
+  using A = TestType;
+  constexpr std::size_t n = A::capacity;
+  std::vector<noise_symbol> s;
+  for (std::size_t i = 0; i < n + 1; ++i)
+    s.push_back(noise_symbol::fresh());
+
+  SECTION("disjoint symbols filling N exactly: nothing folds") {
+    for (std::size_t a = 0; a <= n; ++a) {
+      const A x = on_symbols<A>(s, 0, a), y = on_symbols<A>(s, a, n - a);
+      const A z = x + y;
+      REQUIRE(z.size() == n);
+      REQUIRE(z.error() < 1e-9); // outward: the sums' rounding only
+      for (std::size_t i = 0; i < n; ++i)
+        REQUIRE(z.coefficient(s[i]) == double(i + 1));
+    }
+  }
+  SECTION("N + 1 disjoint symbols: the newest folds into error()") {
+    for (std::size_t a = 1; a <= n; ++a) {
+      const A z = on_symbols<A>(s, 0, a) + on_symbols<A>(s, a, n + 1 - a);
+      REQUIRE(z.size() == n);
+      REQUIRE(z.coefficient(s[n]) == 0);
+      REQUIRE(z.error() >= double(n + 1));
+      REQUIRE(z.coefficient(s[n - 1]) == double(n));
+    }
+  }
+  SECTION("sizes adding to more than N on shared symbols: nothing is lost") {
+    const A x = on_symbols<A>(s, 0, n), y = on_symbols<A>(s, 1, n - 1);
+    const A z = x - y; // 2N - 1 terms in, N symbols, N - 1 of them cancel
+    REQUIRE(z.size() == 1);
+    REQUIRE(z.coefficient(s[0]) == 1.0);
+    REQUIRE(z.error() < 1e-9); // outward: the sums' rounding only
+    REQUIRE(z.center() == 0);
+    const A w = x + y;
+    REQUIRE(w.size() == n);
+    REQUIRE(w.error() < 1e-9);
+    for (std::size_t i = 1; i < n; ++i)
+      REQUIRE(w.coefficient(s[i]) == 2.0 * double(i + 1));
+  }
+  SECTION("copies and x + c, for every size") {
+    for (std::size_t k = 0; k <= n; ++k) {
+      const A x = on_symbols<A>(s, 0, k);
+      const A copy = x;
+      A assigned(7.0);
+      assigned = x;
+      const A shifted = x + 0.5;
+      REQUIRE(terms_of(copy) == terms_of(x));
+      REQUIRE(terms_of(assigned) == terms_of(x));
+      REQUIRE(terms_of(shifted) == terms_of(x));
+      REQUIRE(copy.center() == x.center());
+      REQUIRE(assigned.error() == x.error());
+      REQUIRE(shifted.center() == 1.5);
+      REQUIRE(shifted.error() >= x.error());
+    }
+  }
+}
+
 // ---- the parallelogram (Section 5) ----
 
 TEST_CASE("coefficient(s) and radius_excluding(s) read the parallelogram", "[affine][symbols]") {

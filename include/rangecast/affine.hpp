@@ -116,43 +116,35 @@ public:
   constexpr affine(const affine&) noexcept requires(N <= 4) = default;
   constexpr affine& operator=(const affine&) noexcept requires(N <= 4) = default;
   affine(const affine& o) noexcept requires(N > 4) : x0_(o.x0_), d_(o.d_), abs_(o.abs_), n_(o.n_) {
-    std::copy_n(o.t_.begin(), n_, t_.begin());
+    copy_terms(o);
   }
   affine& operator=(const affine& o) noexcept requires(N > 4) {
     x0_ = o.x0_, d_ = o.d_, abs_ = o.abs_, n_ = o.n_;
-    std::copy_n(o.t_.begin(), n_, t_.begin());
+    copy_terms(o);
     return *this;
   }
 
   /// The constant c (no noise); a NaN or infinite c gives entire().
   constexpr affine(T c) noexcept : affine() {
-    x0_ = c;
-    if (!(std::abs(c) < inf)) *this = entire();
+    if (std::abs(c) < inf)
+      x0_ = c;
+    else
+      d_ = inf; // entire()
   }
 
   /// center + radius * s: a form on a symbol you hold, so that you can read
   /// its coefficient in results (the root finder's parallelogram does).
-  affine(T center, T radius, noise_symbol s) noexcept : affine() {
-    x0_ = center;
-    if (!(std::abs(center) < inf && std::abs(radius) < inf)) {
-      *this = entire();
-    } else if (radius != 0 && s != noise_symbol{}) {
-      t_[0].c = radius;
-      t_[0].id = s.id();
-      abs_ = std::abs(radius);
-      n_ = 1;
-    }
-  }
+  affine(T center, T radius, noise_symbol s) noexcept : affine() { set(center, radius, s); }
 
   /// The interval as a form on one fresh symbol: mid + rad * e_new. Explicit,
   /// because each conversion is a new, uncorrelated quantity.
-  explicit affine(const interval_type& x) noexcept {
+  explicit affine(const interval_type& x) noexcept : affine() {
     if (x.is_empty())
-      *this = empty();
+      d_ = -inf;
     else if (!x.is_bounded())
-      *this = entire();
+      d_ = inf;
     else
-      *this = affine(mid(x), x.lower() == x.upper() ? T(0) : rad(x), noise_symbol::fresh());
+      set(mid(x), x.lower() == x.upper() ? T(0) : rad(x), noise_symbol::fresh());
   }
 
   static constexpr affine entire() noexcept { return with_error(inf); }
@@ -210,9 +202,12 @@ public:
   friend affine operator-(const affine& x, const affine& y) noexcept { return sum<true>(x, y); }
 
   friend affine operator+(const affine& x, T c) noexcept {
-    affine z = x;
+    affine z; // not a copy of x: z's scalars are each written once, from x's
     z.x0_ = x.x0_ + c;
-    if constexpr (Rounding::encloses) z.d_ = bound<5>(x.d_ + eps * std::abs(z.x0_));
+    z.d_ = Rounding::encloses ? bound<5>(x.d_ + eps * std::abs(z.x0_)) : x.d_;
+    z.abs_ = x.abs_;
+    z.n_ = x.n_;
+    z.copy_terms(x);
     return z;
   }
   friend affine operator+(T c, const affine& x) noexcept { return x + c; }
@@ -264,7 +259,10 @@ public:
            T(2 * N + 2) * floor_error;
     }
     if (!(e >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
-      if (x.is_empty_form() || y.is_empty_form()) return empty();
+      if (x.is_empty_form() || y.is_empty_form()) {
+        z = empty(); // z, not empty(), is returned on every path: no copy of z
+        return z;
+      }
     z.add_new_error(bound<16>(e));
     return z;
   }
@@ -277,27 +275,12 @@ public:
   /// [0, r^2], so x0^2 + r^2/2 + 2 x0 sum x_i e_i +- r^2/2. Never x*x, whose
   /// cross-term bound spans [-r^2, r^2]. min_range: IA's range, one slope.
   friend affine sqr(const affine& x) noexcept {
-    if constexpr (std::same_as<Approx, approx::min_range>) {
+    if constexpr (std::same_as<Approx, approx::min_range>)
       return unary(
           x, [](const interval_type& iv) { return sqr(iv); },
           [](T a, T b) { return detail::sqr_line<interval_type>(a, b); });
-    } else {
-      const T two_x0 = 2 * x.x0_;
-      affine z = x.with_terms([two_x0](T c) { return two_x0 * c; });
-      const T abs_sum = z.abs_;
-      const T r = x.radius();
-      const T half_r2 = r * r / 2;
-      const T x0sq = x.x0_ * x.x0_;
-      z.x0_ = x0sq + half_r2;
-      z.d_ = 0;
-      T e = half_r2 + std::abs(two_x0) * x.d_;
-      if constexpr (Rounding::encloses)
-        e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * floor_error;
-      if (!(e >= 0)) [[unlikely]]
-        if (x.is_empty_form()) return empty();
-      z.add_new_error(bound<12>(e));
-      return z;
-    }
+    else
+      return square(x);
   }
 
   /// x^n by repeated squaring on sqr (so even powers use the one-sided square
@@ -415,6 +398,38 @@ private:
   }
   constexpr bool is_empty_form() const noexcept { return d_ < 0; }
 
+  /// center + radius * s into a form that is still 0 (built in place: no copy).
+  void set(T center, T radius, noise_symbol s) noexcept {
+    if (!(std::abs(center) < inf && std::abs(radius) < inf)) {
+      d_ = inf;
+      return;
+    }
+    x0_ = center;
+    if (radius != 0 && s != noise_symbol{}) {
+      t_[0].c = radius;
+      t_[0].id = s.id();
+      abs_ = std::abs(radius);
+      n_ = 1;
+    }
+  }
+
+  /// Copies the n_ terms in use one word at a time. They were most often
+  /// written just before, word by word; a vector copy (memcpy) loads them in
+  /// 16- or 32-byte pieces, which the CPU cannot forward from those stores,
+  /// so the copy waits for them to reach the cache (bench/arith, Mitchell,
+  /// N = 16: a fifth of an evaluation). The empty asm on the destination
+  /// keeps GCC and Clang from turning the loop back into memcpy.
+  void copy_terms(const affine& o) noexcept {
+    stored_term* to = t_.data();
+    for (const stored_term *from = o.t_.data(), *const end = from + n_; from != end; ++from, ++to) {
+#if defined(__GNUC__)
+      asm("" : "+r"(to));
+#endif
+      to->c = from->c;
+      to->id = from->id;
+    }
+  }
+
   /// A form with this one's symbols and coefficients f(c_i) (abs_ summed;
   /// center and condensed term left 0), written without copying the rest.
   template <class Map>
@@ -428,6 +443,29 @@ private:
     }
     z.n_ = n_;
     z.abs_ = abs_sum;
+    return z;
+  }
+
+  /// sqr's Chebyshev rule. Its own function so that z is the function's
+  /// one result object: GCC 12 builds a z declared inside sqr's if constexpr
+  /// on the stack and copies it out.
+  static affine square(const affine& x) noexcept {
+    const T two_x0 = 2 * x.x0_;
+    affine z = x.with_terms([two_x0](T c) { return two_x0 * c; });
+    const T abs_sum = z.abs_;
+    const T r = x.radius();
+    const T half_r2 = r * r / 2;
+    const T x0sq = x.x0_ * x.x0_;
+    z.x0_ = x0sq + half_r2;
+    z.d_ = 0;
+    T e = half_r2 + std::abs(two_x0) * x.d_;
+    if constexpr (Rounding::encloses) e += eps * (abs_sum + x0sq + z.x0_) + T(N + 3) * floor_error;
+    if (!(e >= 0)) [[unlikely]]
+      if (x.is_empty_form()) {
+        z = empty();
+        return z;
+      }
+    z.add_new_error(bound<12>(e));
     return z;
   }
 
@@ -510,44 +548,54 @@ private:
         return;
       }
     }
-    std::uint32_t i = 0, j = 0, k = 0;
+    if (x.n_ + y.n_ <= N)
+      merge_terms<false>(z, x, y, left, right, both);
+    else
+      merge_terms<true>(z, x, y, left, right, both);
+  }
+
+  /// merge's loop, on pointers (the indices cost a shift and an add per
+  /// access); `Fold`: the result may exceed N terms.
+  template <bool Fold, class Left, class Right, class Both>
+  static void merge_terms(affine& z, const affine& x, const affine& y, Left left, Right right,
+                          Both both) noexcept {
+    const stored_term *a = x.t_.data(), *b = y.t_.data();
+    const stored_term *const a_end = a + x.n_, *const b_end = b + y.n_;
+    stored_term* out = z.t_.data();
     T abs_sum = 0, overflow = 0;
     const auto emit = [&](T c, std::uint64_t id) {
       if (c == 0) return;
-      if (k < N) {
-        z.t_[k].c = c;
-        z.t_[k].id = id;
-        ++k;
-        abs_sum += std::abs(c);
-      } else {
-        overflow += std::abs(c);
-      }
+      if constexpr (Fold)
+        if (out == z.t_.data() + N) {
+          overflow += std::abs(c);
+          return;
+        }
+      out->c = c;
+      out->id = id;
+      ++out;
+      abs_sum += std::abs(c);
     };
     // Forms on the same symbols (all of reduced AA's, most along a ray): no merge.
-    if (x.n_ == y.n_) {
-      while (i < x.n_ && x.t_[i].id == y.t_[i].id) {
-        emit(both(x.t_[i].c, y.t_[i].c), x.t_[i].id);
-        ++i;
-      }
-      j = i;
-    }
-    while (i < x.n_ && j < y.n_) {
-      if (x.t_[i].id == y.t_[j].id) {
-        emit(both(x.t_[i].c, y.t_[j].c), x.t_[i].id);
-        ++i, ++j;
-      } else if (x.t_[i].id < y.t_[j].id) {
-        emit(left(x.t_[i].c), x.t_[i].id);
-        ++i;
+    if (x.n_ == y.n_)
+      for (; a != a_end && a->id == b->id; ++a, ++b)
+        emit(both(a->c, b->c), a->id);
+    while (a != a_end && b != b_end) {
+      if (a->id == b->id) {
+        emit(both(a->c, b->c), a->id);
+        ++a, ++b;
+      } else if (a->id < b->id) {
+        emit(left(a->c), a->id);
+        ++a;
       } else {
-        emit(right(y.t_[j].c), y.t_[j].id);
-        ++j;
+        emit(right(b->c), b->id);
+        ++b;
       }
     }
-    for (; i < x.n_; ++i)
-      emit(left(x.t_[i].c), x.t_[i].id);
-    for (; j < y.n_; ++j)
-      emit(right(y.t_[j].c), y.t_[j].id);
-    z.n_ = k;
+    for (; a != a_end; ++a)
+      emit(left(a->c), a->id);
+    for (; b != b_end; ++b)
+      emit(right(b->c), b->id);
+    z.n_ = std::uint32_t(out - z.t_.data());
     z.abs_ = abs_sum;
     // The factor covers the sum's roundings and each folded term's own (one;
     // a product's others are in the caller's rounded magnitudes).
@@ -567,7 +615,7 @@ private:
     if constexpr (Rounding::encloses) d += eps * (z.abs_ + std::abs(z.x0_));
     z.d_ = bound<8>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // -inf: an empty operand; NaN: maybe empty + entire
-      if (x.is_empty_form() || y.is_empty_form()) return empty();
+      if (x.is_empty_form() || y.is_empty_form()) z = empty();
     return z;
   }
 
@@ -575,8 +623,11 @@ private:
   /// multiplying by a rounded 1/c would round twice).
   template <bool Divide>
   static affine scale(const affine& x, T c) noexcept {
-    if (!(std::abs(c) < inf)) return x.is_empty_form() ? empty() : entire();
     affine z;
+    if (!(std::abs(c) < inf)) {
+      z = x.is_empty_form() ? empty() : entire();
+      return z;
+    }
     T abs_sum = 0;
     std::uint32_t k = 0;
     for (std::uint32_t i = 0; i < x.n_; ++i) {
@@ -595,7 +646,7 @@ private:
       d += eps * (abs_sum + std::abs(z.x0_) + d) + T(N + 1) * floor_error;
     z.d_ = bound<10>(d);
     if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
-      if (x.is_empty_form()) return empty();
+      if (x.is_empty_form()) z = empty();
     return z;
   }
 
