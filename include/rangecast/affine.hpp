@@ -16,8 +16,8 @@
 //        newer ones fold into d when a result would exceed N.
 // Cost: an operation is a linear merge of at most 2N terms; a form is
 // 16N + 32 bytes (double: 48 for N = 1, 288 for N = 16). Measured
-// (bench/arith, Mitchell on a ray): N = 1 costs about 2.5 outward intervals,
-// N = 16 about 3.7, for a range 3.4x and 3.7x narrower; with the root
+// (bench/arith, Mitchell on a ray): N = 1 costs about 1.4 outward intervals,
+// N = 16 about 2.3, for a range 5.7x and 7.5x narrower; with the root
 // finder's narrowing, N = 1 needs as few evaluations as N = 16 on every
 // Table 1 surface (bench/tables, Table 3).
 // Limits: d has no identity, so x - x is exactly 0 only for the tracked
