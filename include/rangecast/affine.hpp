@@ -260,7 +260,7 @@ public:
     }
     if (!(e >= 0)) [[unlikely]] // an empty operand (-inf or NaN), or an infinity met
       if (x.is_empty_form() || y.is_empty_form()) {
-        z = empty(); // z, not empty(), is returned on every path: no copy of z
+        z = empty();
         return z;
       }
     z.add_new_error(bound<16>(e));
@@ -391,6 +391,10 @@ private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
   static constexpr T eps = std::numeric_limits<T>::epsilon();
 
+  // The operations build one named result z and return it on every path,
+  // their rare empty paths included (z = empty(); return z;): with a second
+  // returned object GCC builds z on the stack and copies every result out
+  // (Mitchell, N = 16: about a fifth of an evaluation).
   static constexpr affine with_error(T d) noexcept {
     affine z;
     z.d_ = d;
