@@ -193,10 +193,10 @@ void check_writable(const std::string& path, const char* what) {
 }
 
 /// Progress on stderr, one line rewritten in place, only on a terminal.
-std::function<void(int, int)> progress_for(const std::string& name, bool quiet) {
+rangecast::detail::progress_callback progress_for(const std::string& name, bool quiet) {
   if (quiet || !isatty(STDERR_FILENO)) return {};
-  return [name, last = -1](int done, int total) mutable {
-    const int percent = 100 * done / total;
+  return [name, last = -1](std::size_t done, std::size_t total) mutable {
+    const int percent = int(100 * double(done) / double(total));
     if (percent == last) return;
     last = percent;
     std::fprintf(stderr, "\r  %-18s %3d%%%s", name.c_str(), percent,

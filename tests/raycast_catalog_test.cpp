@@ -108,7 +108,7 @@ TEST_CASE("every Table 1 surface: finite, agreeing, thread-independent", "[rayca
       const frame one = examples::render_catalog(surface.name, o, rounding_mode::outward);
       o.threads = 3;
       int calls = 0;
-      o.progress = [&calls](int, int) { ++calls; };
+      o.progress = [&calls](std::size_t, std::size_t) { ++calls; };
       const frame three = examples::render_catalog(surface.name, o, rounding_mode::outward);
       CHECK(calls > 0);
       for (const frame* f : {&one, &three}) {

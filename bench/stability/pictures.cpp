@@ -121,7 +121,8 @@ surface_report picture_surface(const S& surface, const std::filesystem::path& di
   const std::size_t n = base.status.size();
   std::vector<std::vector<std::uint8_t>> verdicts(baseline_methods.size(),
                                                   std::vector<std::uint8_t>(n));
-  rangecast::detail::parallel_for(size, threads, [&](int j, unsigned) {
+  rangecast::detail::parallel_for(std::size_t(size), threads, [&](std::size_t row, unsigned) {
+    const int j = int(row);
     for (int i = 0; i < size; ++i) {
       const std::size_t k = std::size_t(j) * std::size_t(size) + std::size_t(i);
       const pixel_status ours = base.status[k];

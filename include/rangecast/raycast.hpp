@@ -120,8 +120,9 @@ struct render_options {
   /// casts every ray from its box entry, as the paper does.
   bool beams = true;
   unsigned threads = 0; ///< 0: one per core
-  /// Called on the calling thread with (work done, work in all), now and then.
-  std::function<void(int, int)> progress{};
+  /// Called on the calling thread with (work done, work in all), now and
+  /// then: rows or tiles, 64-bit (a large image has more than 2^31 tiles).
+  detail::progress_callback progress{};
 };
 
 /// What the search found for a pixel.
@@ -446,7 +447,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
     stats.resize(worker_count(o.height, o.threads));
     parallel_for(
         o.height, o.threads,
-        [&](int j, unsigned worker) {
+        [&](std::size_t row, unsigned worker) {
+          const int j = int(row);
           for (int i = 0; i < o.width; ++i) {
             const glm::dvec3 dir = plane.direction(i, j);
             double t0, t1;
@@ -461,8 +463,9 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
     // own search from its front. Tiles are fixed by the image size, so the
     // frame is the same for any thread count.
     const beam_settings settings;
-    const int tiles_x = (o.width + settings.top - 1) / settings.top,
-              tiles_y = (o.height + settings.top - 1) / settings.top;
+    // 64-bit: at the largest sides, 2^16 x 2^16 tiles of 16 x 16.
+    const std::size_t tiles_x = std::size_t((o.width + settings.top - 1) / settings.top),
+                      tiles_y = std::size_t((o.height + settings.top - 1) / settings.top);
     std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
     for (int i = 0; i < o.width; ++i)
       us[std::size_t(i)] = plane.u(i);
@@ -476,8 +479,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
     using B = beam_number_t<X>;
     parallel_for(
         tiles_x * tiles_y, o.threads,
-        [&](int item, unsigned worker) {
-          const int i0 = (item % tiles_x) * settings.top, j0 = (item / tiles_x) * settings.top;
+        [&](std::size_t item, unsigned worker) {
+          const int i0 = int(item % tiles_x) * settings.top, j0 = int(item / tiles_x) * settings.top;
           const pixel_tile t{i0, j0, std::min(i0 + settings.top, o.width),
                              std::min(j0 + settings.top, o.height)};
           auto& rays = buffers[worker];

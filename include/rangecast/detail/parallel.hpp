@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstddef>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -16,10 +17,14 @@ namespace rangecast::detail {
 
 /// The number of workers parallel_for uses for `count` items: `threads`
 /// (0: one per core), but no more than there are items, and at least one.
-inline unsigned worker_count(int count, unsigned threads) noexcept {
+inline unsigned worker_count(std::size_t count, unsigned threads) noexcept {
   const unsigned wanted = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  return std::max(1u, std::min(wanted, unsigned(std::max(count, 1))));
+  return unsigned(std::max<std::size_t>(1, std::min<std::size_t>(wanted, count)));
 }
+
+/// Called with (items done, items in all): 64-bit, since an image of 2^20 x
+/// 2^20 pixels has 2^32 tiles of 16 x 16.
+using progress_callback = std::function<void(std::size_t, std::size_t)>;
 
 /// Runs body(item, worker) for every item in [0, count), worker in
 /// [0, worker_count(count, threads)), so that per-worker accumulators need
@@ -28,17 +33,17 @@ inline unsigned worker_count(int count, unsigned threads) noexcept {
 /// If the system refuses a thread, fewer run (the result is the same). The
 /// first exception of any body stops the others and is rethrown here.
 template <class Body>
-void parallel_for(int count, unsigned threads, Body&& body,
-                  const std::function<void(int, int)>& progress = {}) {
+void parallel_for(std::size_t count, unsigned threads, Body&& body,
+                  const progress_callback& progress = {}) {
   const unsigned workers = worker_count(count, threads);
-  std::atomic<int> next{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&](unsigned worker, bool reports) {
     try {
-      for (int item; (item = next.fetch_add(1)) < count;) {
+      for (std::size_t item; (item = next.fetch_add(1)) < count;) {
         body(item, worker);
-        const int finished = ++done;
+        const std::size_t finished = ++done;
         if (reports) progress(finished, count);
       }
     } catch (...) {
