@@ -44,6 +44,7 @@ set(rangecast_test_files
   raycast_catalog_test       6
   raycast_beam_test          6
   raycast_beam_random_test   4
+  raycast_beam_views_test    3
   stability_rays_test        1
   stability_domain_test      1
   stability_degenerate_test  1

@@ -3,7 +3,8 @@
 // The number types, dual numbers and root finders need only the standard
 // library; scene.hpp, raycast.hpp and surfaces.hpp need GLM. Include the
 // headers one by one to pay for less:
-//   interval.hpp affine.hpp dual.hpp   number types (scalar.hpp: the same API on double)
+//   interval.hpp affine.hpp            number types (scalar.hpp: the same API on double)
+//   reduced_affine.hpp dual.hpp        reduced AA (few fixed symbols); value and derivatives
 //   roots.hpp                          first_root, all_roots
 //   expression.hpp                     parse(): an equation as text, as a callable
 //   scene.hpp raycast.hpp              box, camera, light; render()

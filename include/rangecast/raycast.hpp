@@ -4,8 +4,13 @@
 // Per pixel: the ray E + t v, its domain (the box overlap, or the paper's
 // [0, T]), the first root of f(t) = h(E + t v) by the chosen arithmetic and
 // method, the normal from the gradient (dual numbers), two-sided Blinn-Phong
-// shading. Rows run on all cores; every pixel depends on its ray alone, so the
-// frame is bit-identical for any thread count. No file I/O here.
+// shading. With beams (the default) a tile pass clears empty space for a
+// tile of 16 x 16 pixels before their own searches (detail/beam.hpp), so a
+// pixel depends on its ray and its tile; tiles (or, without beams, rows) run
+// on all cores, and are fixed by the image size, so the frame is
+// bit-identical for any thread count. h is called from several threads at
+// once: it must be safe to call concurrently (a pure function, as every
+// expression tape and lambda of the shared API is). No file I/O here.
 //
 // render<X>(h, scene, options) compiles one ray caster, for the number type
 // X you name; render<rounding::outward>(h, scene, options) the three of one
@@ -117,7 +122,8 @@ struct render_options {
   std::size_t max_evaluations = std::size_t(1) << 14; ///< per pixel
   /// Beams: a tile pass clears empty space for whole tiles of rays before
   /// each pixel's own search (same answers, far fewer evaluations); false
-  /// casts every ray from its box entry, as the paper does.
+  /// casts every ray from its box entry, as the paper does. Views within
+  /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
   bool beams = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
@@ -197,9 +203,12 @@ struct image_plane {
   /// The unit direction of the ray through the centre of pixel (i, j).
   glm::dvec3 direction(int i, int j) const noexcept { return direction(u(i), v(j)); }
   /// The same from the pixel's u(i) and v(j), where a loop has them already
-  /// (the same bits: u and v are pure functions of i and j).
+  /// (the same bits: u and v are pure functions of i and j). Spelled out as
+  /// glm::normalize computes it: the tile pass's direction_slack bounds the
+  /// rounding of exactly these steps (w, then one scale for all three axes).
   glm::dvec3 direction(double u_i, double v_j) const noexcept {
-    return glm::normalize(forward + u_i * right + v_j * up);
+    const glm::dvec3 w = forward + u_i * right + v_j * up;
+    return w * (1.0 / std::sqrt(glm::dot(w, w)));
   }
 
   glm::dvec3 forward, right, up;
@@ -229,7 +238,10 @@ struct along_ray {
 using gradient_t = dual<double, 3>;
 
 /// A surface h(x, y, z) that render<X> can cast rays at: callable on three
-/// X, on three doubles and on three dual<double, 3> (the normal).
+/// X, on three doubles and on three dual<double, 3> (the normal). render
+/// calls one h from all its threads at once, so a call must not change
+/// shared state: a pure function (every lambda of the shared API and every
+/// parsed expression is one) or one that locks what it shares.
 template <class H, class X>
 concept implicit_surface =
     inclusion_number<X> && std::invocable<const H&, const X&, const X&, const X&> &&
@@ -422,13 +434,26 @@ inline bool ray_domain_of(const scene& s, const render_options& o, double far,
   return true;
 }
 
-/// The box the tile pass cuts chunks to: the scene's, widened by far more
-/// than the rounding of the rays' box overlaps (whose ends may poke out of
-/// the box by a few ulps).
-inline box clip_box(const scene& s) {
-  const double margin =
-      1e-9 * (s.bounds.diagonal() + glm::length(glm::abs(s.bounds.lo) + glm::abs(s.bounds.hi)));
+/// The box the tile pass cuts chunks to: the scene's, widened by more than
+/// the rounding of the rays' box overlaps. clip() computes an end t as
+/// (b - E_k) (1 / dir_k) in three roundings, within gamma_3 |t| of the
+/// exact t, so the point E + t dir lies within gamma_3 |t| |dir| <= gamma_3
+/// far (on the other axes) or gamma_3 |b - E_k| (on axis k) of the box:
+/// both at most gamma_3 (far + |b| + |E|) <= gamma_3 (2 far + 2 |b|), with
+/// far the distance from the eye to the farthest corner (far_plane). The
+/// margin is about twenty times that, so a distant eye widens it too.
+inline box clip_box(const scene& s, double far) {
+  const double corner = glm::length(glm::max(glm::abs(s.bounds.lo), glm::abs(s.bounds.hi)));
+  const double margin = 64 * std::numeric_limits<double>::epsilon() * (far + corner);
   return {s.bounds.lo - margin, s.bounds.hi + margin};
+}
+
+/// Whether the tile pass serves a frame's view: its pixel centres' u and v
+/// within beam_max_plane_coordinate (beam.hpp); a wider view is cast per ray.
+inline bool beams_serve(const image_plane& plane) noexcept {
+  const double u = std::max(std::abs(plane.u(0)), std::abs(plane.u(plane.width - 1)));
+  const double v = std::max(std::abs(plane.v(0)), std::abs(plane.v(plane.height - 1)));
+  return u <= beam_max_plane_coordinate && v <= beam_max_plane_coordinate;
 }
 
 template <class X, class H>
@@ -442,7 +467,7 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   const image_plane plane(s.view, o.width, o.height);
   std::vector<root_stats> stats;
 
-  if (!o.beams) {
+  if (!o.beams || !beams_serve(plane)) {
     // Rows go to whichever thread is free; each worker keeps its own counts.
     stats.resize(worker_count(o.height, o.threads));
     parallel_for(
@@ -471,7 +496,7 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
       us[std::size_t(i)] = plane.u(i);
     for (int j = 0; j < o.height; ++j)
       vs[std::size_t(j)] = plane.v(j);
-    const box cut = clip_box(s);
+    const box cut = clip_box(s, far);
     const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
     stats.resize(workers);
     std::vector<std::size_t> tile_evaluations(workers);
@@ -480,7 +505,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
     parallel_for(
         tiles_x * tiles_y, o.threads,
         [&](std::size_t item, unsigned worker) {
-          const int i0 = int(item % tiles_x) * settings.top, j0 = int(item / tiles_x) * settings.top;
+          const int i0 = int(item % tiles_x) * settings.top,
+                    j0 = int(item / tiles_x) * settings.top;
           const pixel_tile t{i0, j0, std::min(i0 + settings.top, o.width),
                              std::min(j0 + settings.top, o.height)};
           auto& rays = buffers[worker];
@@ -512,9 +538,10 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
                   rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
               const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
               out.beam_level[k] = r.level;
-              if (r.active())
-                cast_pixel<X>(h, s, ro, out, k, r.dir, r.start(), r.first_piece_end(), r.t1,
-                              r.shared, stats[worker]);
+              if (!r.active()) continue;
+              const beam_ray::remainder rest = r.rest();
+              cast_pixel<X>(h, s, ro, out, k, r.dir, rest.from, rest.first_end, rest.to, r.shared,
+                            stats[worker]);
             }
         },
         o.progress);
@@ -534,8 +561,9 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
 /// read (X says both). Or, with a rounding policy for X
 /// (render<rounding::outward>), the arithmetic options.arith names under
 /// that rounding: three ray casters. h must be an implicit_surface for X; a
-/// callable of another shape is refused with one readable error. Throws
-/// std::invalid_argument for a bad size, tolerance or scene.
+/// callable of another shape is refused with one readable error. h is
+/// called from options.threads threads concurrently (implicit_surface).
+/// Throws std::invalid_argument for a bad size, tolerance or scene.
 template <class X, class H>
 frame render(const H& h, const scene& s, const render_options& o = {}) {
   if constexpr (rounding_policy<X>) {
@@ -564,8 +592,9 @@ frame render(const H& h, const scene& s, const render_options& o = {}) {
 
 /// Renders h = 0 as seen in scene s, with the arithmetic and rounding that
 /// options.arith and options.rounding name: a convenience that compiles all
-/// six ray casters (render<X> compiles one). Throws std::invalid_argument for
-/// a bad size, tolerance or scene.
+/// six ray casters (render<X> compiles one). h is called from several threads
+/// concurrently (implicit_surface). Throws std::invalid_argument for a bad
+/// size, tolerance or scene.
 template <class H>
 frame render(const H& h, const scene& s, const render_options& options = {}) {
   static_assert(implicit_surface<H, interval<double>>,

@@ -52,6 +52,53 @@ requires(K < 3) struct beam_number<reduced_affine<T, K, R, A>> {
 template <class X>
 using beam_number_t = typename beam_number<X>::type;
 
+/// The largest |u| or |v| (a pixel centre on the image plane at unit depth,
+/// in units of R and U) of a frame the tile pass serves: there the slack
+/// below stays far under 1 and every dir . F far above its enclosure's
+/// width. A wider frame (a view within 2e-6 degrees of 180, or a wider one
+/// on a very wide image) is cast per ray: its beams would be pencils along R.
+inline constexpr double beam_max_plane_coordinate = 0x1p26;
+
+/// How far, on each axis, a pixel's ray direction as its own search uses it,
+/// taken to unit depth (dir / (dir . F)), can lie from F + u R + v U, for
+/// every pixel with |u| <= max_u and |v| <= max_v: the slack the tile pass
+/// adds to its rays' directions, so that its chunks hold every point the
+/// pixels' searches evaluate. F, R, U, u and v are the doubles both passes
+/// use; dir is what image_plane::direction computes from them. +inf where
+/// the bound does not hold (g >= 1/4 below).
+///
+/// With u_r = eps / 2, W = F + u R + v U exactly, a_k = |F_k| + |u| |R_k| +
+/// |v| |U_k|, m = 1 + |u| + |v| and L = max(|F|^2, |R|^2, |U|^2), so that
+/// |W_k| <= a_k <= sqrt(L) m:
+///  - direction computes w_k within gamma_3 a_k of W_k (fused or not) and
+///    dir_k = w_k c (1 + theta_k), |theta_k| <= u_r, for one scalar c > 0,
+///    whose own error cancels: dir / (dir . F) = N / (N . F), N_k = w_k (1 +
+///    theta_k) = W_k + nu_k, |nu_k| <= kappa a_k, kappa = (1 + u_r) gamma_3 + u_r;
+///  - N . F = W . F + nu . F = 1 + eta + xi, where eta = (F . F - 1) + u F . R
+///    + v F . U, |eta| <= delta m (delta: the basis' largest defect, enclosed
+///    here from the doubles), and |xi| <= kappa sum_k a_k |F_k| <= kappa L m;
+///  - N_k / (N . F) - W_k = (nu_k - W_k (eta + xi)) / (1 + eta + xi), so at
+///    most sqrt(L) m (kappa + g) / (1 - g), with g = (delta + kappa L) m.
+/// The slack grows as m^2: a 179-degree view's corners have m near 230.
+inline double direction_slack(const glm::dvec3& f, const glm::dvec3& r, const glm::dvec3& up,
+                              double max_u, double max_v) noexcept {
+  using safe = interval<double>;
+  const auto dot = [](const glm::dvec3& a, const glm::dvec3& b) {
+    return safe(a.x) * safe(b.x) + safe(a.y) * safe(b.y) + safe(a.z) * safe(b.z);
+  };
+  const auto magnitude = [](const safe& x) { return std::max(-x.lower(), x.upper()); };
+  const safe ff = dot(f, f), rr = dot(r, r), uu = dot(up, up);
+  const safe delta(std::max({magnitude(ff - 1.0), magnitude(dot(f, r)), magnitude(dot(f, up))}));
+  const safe l(std::max({ff.upper(), rr.upper(), uu.upper()}));
+  const safe unit_roundoff(std::numeric_limits<double>::epsilon() / 2);
+  const safe gamma3 = 3.0 * unit_roundoff / (1.0 - 3.0 * unit_roundoff);
+  const safe kappa = (1.0 + unit_roundoff) * gamma3 + unit_roundoff;
+  const safe m = 1.0 + safe(std::abs(max_u)) + safe(std::abs(max_v));
+  const safe g = (delta + kappa * l) * m;
+  if (!(g.upper() < 0.25)) return std::numeric_limits<double>::infinity();
+  return (sqrt(l) * m * (kappa + g) / (1.0 - g)).upper();
+}
+
 /// A rectangle of pixels [i0, i1) x [j0, j1).
 struct pixel_tile {
   int i0, j0, i1, j1;
@@ -70,14 +117,20 @@ struct beam_ray {
   double shared = 0;             ///< tile evaluations shared out to this pixel
   std::uint8_t level = 0;        ///< 1 + the level of the tile whose front it got
   bool active() const noexcept { return t0 <= t1; }
-  /// The ray parameter t from which its own search must start.
-  double start() const noexcept {
-    return std::max(t0, (interval<double>(front) / forward).lower());
-  }
-  /// Where its own search should look first: the surface the tile could not
-  /// exclude lies before this (unless the front stopped at the budget).
-  double first_piece_end() const noexcept {
-    return std::clamp((interval<double>(reach) / forward).upper(), start(), t1);
+  /// What is left of the ray for its own search once the tile pass is done:
+  /// [from, to], looked at first up to first_end (the surface the tile could
+  /// not exclude lies before it, unless the front stopped at the budget).
+  /// Empty (from > to) where the front passed the ray's exit: the whole ray
+  /// was proven empty. Otherwise from <= first_end <= to.
+  struct remainder {
+    double from, first_end, to;
+    bool empty() const noexcept { return !(from <= to); }
+  };
+  remainder rest() const noexcept {
+    const double from = std::max(t0, (interval<double>(front) / forward).lower());
+    if (!(from <= t1)) return {from, t1, t1};
+    const double end = (interval<double>(reach) / forward).upper();
+    return {from, end < t1 ? std::max(end, from) : t1, t1}; // a NaN end: the whole rest
   }
 };
 
@@ -327,11 +380,10 @@ private:
     tile_rays r;
     r.u = safe(u_[t.i0], u_[t.i1 - 1]);
     r.v = safe(v_[t.j1 - 1], v_[t.j0]);
-    // The pixels' unit directions, divided by their forward parts, lie within
-    // a few ulps of F + u R + v U: rounding in forming and normalizing them.
-    r.slack = 64 * std::numeric_limits<double>::epsilon() *
-              (1 + std::max(std::abs(r.u.lower()), std::abs(r.u.upper())) +
-               std::max(std::abs(r.v.lower()), std::abs(r.v.upper())));
+    // The pixels' unit directions, divided by their forward parts, lie this
+    // close to F + u R + v U: the rounding of forming and normalizing them.
+    r.slack = direction_slack(f_, r_, up_, std::max(-r.u.lower(), r.u.upper()),
+                              std::max(-r.v.lower(), r.v.upper()));
     if constexpr (interval_number<B>) {
       const B bu(r.u.lower(), r.u.upper()), bv(r.v.lower(), r.v.upper()), margin(-r.slack, r.slack);
       for (int a = 0; a < 3; ++a)

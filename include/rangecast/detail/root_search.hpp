@@ -508,7 +508,6 @@ template <inclusion_number X, class F>
 class root_search {
   using T = typename X::value_type;
   using point = point_interval<X>;             // point enclosures of f
-  using safe = interval<T, rounding::outward>; // where a root must never be lost
 
 public:
   root_search(F& f, T a, T b, const root_options& options)
