@@ -1,6 +1,7 @@
 // Tests for rangecast/expression.hpp on random expressions: each random tree
 // is printed by a printer of its own (random spacing, implicit
-// multiplication where the grammar allows it, x^2 or sqr(x) or pow(x, 2),
+// multiplication where the grammar allows it, after a numeric fraction such
+// as 0.5/2 y too, x^2 or sqr(x) or pow(x, 2),
 // min(a, b, c) for nested mins, redundant parentheses), parsed, and its tape
 // evaluated at random points and boxes. On double, dual<double> and interval
 // the tape must give the same bits as a direct evaluation of the tree with
@@ -67,6 +68,10 @@ int grow(tree& t, rng& g, int depth) {
     } else {
       static constexpr double constants[] = {1, 2, 3, 5, 0.5, 0.25, 1.5, 2.75, 0.1, 0.3, 7, 10};
       t.push_back({op::constant, -1, -1, 0, constants[g.below(12)]});
+      if (g.coin(0.5)) { // a fraction, as printed equations write coefficients
+        t.push_back({op::constant, -1, -1, 0, constants[g.below(12)]});
+        t.push_back({op::div, int(t.size()) - 2, int(t.size()) - 1});
+      }
     }
     return int(t.size()) - 1;
   }
@@ -91,12 +96,21 @@ int grow(tree& t, rng& g, int depth) {
 
 // ---- the printer: independent of to_string ----
 
+/// How a printed constant reads: a number as written, or one behind a minus sign.
+enum class spelling { other, literal, signed_literal };
+
 /// Text and its precedence: 1 sums, 2 products, 3 unary minus, 4 powers, 5 atoms.
 struct printed {
   std::string text;
   int level;
-  bool ends_in_division = false; // a/b at its top: no implicit factor may follow
+  bool ends_in_division = false; // a/b at its top: no implicit factor may follow,
+  bool numeric_fraction = false; // unless a and b are literals (b unsigned), a coefficient
+  spelling written = spelling::other;
 };
+
+/// The implicit factors printed after a numeric fraction (9/4 y): that the
+/// trees exercise the coefficient rule.
+long fraction_coefficients = 0;
 
 std::string spaced(rng& g, const char* op) {
   return g.coin(0.5) ? std::string(" ") + op + " " : std::string(op);
@@ -152,7 +166,7 @@ printed print(const tree& t, int i, rng& g) {
   case op::constant: {
     char text[32];
     std::snprintf(text, sizeof text, "%.17g", n.c);
-    return {text, 5};
+    return {text, 5, false, false, spelling::literal};
   }
   case op::add:
   case op::sub: {
@@ -165,9 +179,11 @@ printed print(const tree& t, int i, rng& g) {
     // Implicit when the grammar reads it back as this product: the right
     // factor a power or an atom starting with a name or '(', and no
     // division just before it.
+    // A numeric fraction on the left is the factor's coefficient.
     const bool right_ok = r.level >= 4 && !r.text.empty() &&
                           (std::isalpha(static_cast<unsigned char>(r.text[0])) || r.text[0] == '(');
-    if (right_ok && !l.ends_in_division && g.coin(0.5)) {
+    if (right_ok && (!l.ends_in_division || l.numeric_fraction) && g.coin(0.5)) {
+      if (l.ends_in_division) ++fraction_coefficients;
       const bool tight = g.coin(0.3) && (l.text.back() == ')' ||
                                          std::isdigit(static_cast<unsigned char>(l.text.back())));
       return {l.text + (tight ? "" : " ") + r.text, 2};
@@ -176,10 +192,14 @@ printed print(const tree& t, int i, rng& g) {
   }
   case op::div: {
     const printed l = at_least(print(t, n.a, g), 2, g), r = at_least(print(t, n.b, g), 3, g);
-    return {l.text + spaced(g, "/") + r.text, 2, true};
+    const bool fraction = l.written != spelling::other && r.written == spelling::literal;
+    return {l.text + spaced(g, "/") + r.text, 2, true, fraction};
   }
-  case op::neg:
-    return {"-" + at_least(print(t, n.a, g), 4, g).text, 3};
+  case op::neg: {
+    const printed a = at_least(print(t, n.a, g), 4, g);
+    return {"-" + a.text, 3, false, false,
+            a.written == spelling::literal ? spelling::signed_literal : spelling::other};
+  }
   case op::sqr:
   case op::pow: {
     const int e = n.kind == op::sqr ? 2 : n.n;
@@ -436,10 +456,11 @@ TEST_CASE("random expressions: the tape is the tree, and encloses it", "[express
     }
   }
   std::printf("random expressions: %ld cases, %ld bitwise comparisons, %ld containment checks, %ld "
-              "trees with a non-finite constant refused\n",
-              t.cases, t.equal_checks, t.containment_checks, refused);
+              "trees with a non-finite constant refused, %ld fraction coefficients\n",
+              t.cases, t.equal_checks, t.containment_checks, refused, fraction_coefficients);
   INFO(t.first);
   CHECK(t.failures == 0);
   CHECK(t.cases >= 95000);
   CHECK(t.containment_checks >= 150000);
+  CHECK(fraction_coefficients >= 30);
 }

@@ -107,6 +107,7 @@ std::vector<std::string> seeds() {
   out.emplace_back("sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)");
   out.emplace_back("min(x^2 + y^2 + z^2 - 1, max(abs(x) - 0.5, abs(y) - 2, abs(z) - 0.5))");
   out.emplace_back("sqrt(x^2 + y^2)exp(-z) - pow(x, 3)/log(2 + z^2)");
+  out.emplace_back("(x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3"); // fractions, the heart
   return out;
 }
 

@@ -1,5 +1,6 @@
 // Tests for rangecast/expression.hpp, the parser and the tape: the grammar
-// (precedence, associativity, implicit multiplication, numbers, names),
+// (precedence, associativity, implicit multiplication, numeric fractions as
+// coefficients, numbers and their exponents, names),
 // every error message with its column, sharing and folding as counted
 // instructions, to_string read back, the limits that keep any input from
 // exhausting the stack, every number type, and the tape in the root finders.
@@ -17,6 +18,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace rangecast;
@@ -47,6 +49,14 @@ bool same_results(const expression& a, const expression& b, double x, double y, 
   return (u == v || (std::isnan(u) && std::isnan(v))) && std::signbit(u) == std::signbit(v) &&
          i.lower() == j.lower() && i.upper() == j.upper();
 }
+
+/// The heart surface as printed, (x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 -
+/// 9/80 y^2 z^3, as a C++ lambda with double literals.
+const auto heart = [](const auto& x, const auto& y, const auto& z) {
+  return pow(sqr(x) + 9.0 / 4 * sqr(y) + sqr(z) - 1.0, 3) - sqr(x) * pow(z, 3) -
+         9.0 / 80 * sqr(y) * pow(z, 3);
+};
+constexpr const char* heart_equation = "(x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3";
 
 } // namespace
 
@@ -120,6 +130,102 @@ TEST_CASE("numbers, names and functions", "[expression][grammar]") {
   CHECK(to_string(parse("pow(x, 3)")) == "x^3");
 }
 
+TEST_CASE("a number's exponent is read as C reads it, any other e is the constant",
+          "[expression][grammar][numbers]") {
+  const double x = 0.7, y = -1.3, z = 0.4;
+  constexpr double e = std::numbers::e;
+  // e or E, then digits or a sign and digits: the exponent.
+  CHECK(at("2e3", x, y, z) == 2000);
+  CHECK(at("2E3", x, y, z) == 2000);
+  CHECK(at("2e+3", x, y, z) == 2000);
+  CHECK(at("2e-3", x, y, z) == 2e-3);
+  CHECK(at("1.5e-3", x, y, z) == 1.5e-3);
+  CHECK(at(".5e1", x, y, z) == 5);
+  CHECK(at("2.e3", x, y, z) == 2000);
+  CHECK(at("1e0010", x, y, z) == 1e10);
+  CHECK(at("2e-3x", x, y, z) == 2e-3 * x);
+  CHECK(at("2e-3y^2", x, y, z) == 2e-3 * (y * y));
+  CHECK(at("2e3x", x, y, z) == 2e3 * x);
+  // Any other e is the constant, a factor of its own.
+  CHECK(at("2e", x, y, z) == 2 * e);
+  CHECK(at("2e-x", x, y, z) == 2 * e - x);
+  CHECK(at("2e+x", x, y, z) == 2 * e + x);
+  CHECK(at("2e--3", x, y, z) == 2 * e - -3);
+  CHECK(at("2e - 3", x, y, z) == 2 * e - 3);
+  CHECK(at("2e -3x", x, y, z) == 2 * e - 3 * x);
+  CHECK(at("2e x", x, y, z) == 2 * e * x);
+  CHECK(at("2e(x)", x, y, z) == 2 * e * x);
+  CHECK(at("2e^2", x, y, z) == 2 * (e * e)); // the power is e's
+  CHECK(at("2e-3e", x, y, z) == 2e-3 * e);
+  CHECK(at("e-3", x, y, z) == e - 3);
+  CHECK(at("x e-3", x, y, z) == x * e - 3);
+  // The literal is the nearest double to its text, however it is spelled.
+  CHECK(parse("0.002x + 2e-3x + 20e-4x").operations() == 3); // one 0.002*x, shared
+  CHECK(to_string(parse("2e-x")) == "5.43656365691809 - x");
+}
+
+TEST_CASE("a numeric fraction right before a factor is its coefficient", "[expression][grammar]") {
+  const double x = 0.7, y = -1.3, z = 0.4;
+  CHECK(at("9/4 y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("9/4y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("9 / 4 y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("1/2x", 4, 0, 0) == 2); // (1/2)x, not 1/(2x) = 0.125
+  CHECK(at("1/3x", x, y, z) == 1.0 / 3 * x);
+  CHECK(at("1.5/2 x", x, y, z) == 1.5 / 2 * x);
+  CHECK(at("1e3/4 x", x, y, z) == 1e3 / 4 * x);
+  CHECK(at("1/2e-1x", x, y, z) == 1 / 2e-1 * x);
+  CHECK(at("1/2e", x, y, z) == 1.0 / 2 * std::numbers::e);
+  CHECK(at("1/2 pi", x, y, z) == 1.0 / 2 * std::numbers::pi);
+  CHECK(at("-9/4 y^2", x, y, z) == -9.0 / 4 * (y * y));
+  CHECK(at("+9/4 y", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("--9/4 y", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("x - 9/4 y^2", x, y, z) == x - 9.0 / 4 * (y * y));
+  CHECK(at("x^2 + -9/4 y", x, y, z) == x * x + -9.0 / 4 * y);
+  CHECK(at("9/4(y + 1)", x, y, z) == 9.0 / 4 * (y + 1));
+  CHECK(at("1/2(x)", x, y, z) == 1.0 / 2 * x);
+  CHECK(at("1/3 sin(x)", x, y, z) == 1.0 / 3 * std::sin(x));
+  CHECK(at("2/3 xyz", x, y, z) == 2.0 / 3 * x * y * z);
+  CHECK(at("9/80 y^2 z^3", x, y, z) == 9.0 / 80 * (y * y) * rangecast::pow(z, 3));
+  CHECK(at("(9/4 y)", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("sin(1/2x)", x, y, z) == std::sin(1.0 / 2 * x));
+  CHECK(at("1/2 x/4", x, y, z) == 1.0 / 2 * x / 4);
+  // After any other division a factor is refused, at its column: a name or a
+  // power in the fraction, a signed denominator, parentheses, a second
+  // division, a factor before the numerator.
+  const std::vector<std::pair<std::string, int>> ambiguous{
+      {"x/2 y", 5},  {"2/x y", 5},  {"pi/2x", 5},  {"1/2^3x", 6},   {"2^3/4x", 6},
+      {"9/-4y", 5},  {"9/4/2y", 6}, {"2*1/2x", 6}, {"9/4 y/2x", 8}, {"(9)/4x", 6},
+      {"9/(4)x", 6}, {"x^9/4y", 6}, {"x*9/4 y", 7}};
+  for (const auto& [text, column] : ambiguous) {
+    INFO("[" << text << "]");
+    CHECK(error_of(text) ==
+          "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column " +
+              std::to_string(column));
+  }
+  // The fraction is folded, as 9.0 / 4 is: one multiplication remains.
+  CHECK(to_string(parse("9/4 y^2")) == "2.25*y^2");
+  CHECK(parse("1/2x").operations() == 1);
+}
+
+TEST_CASE("the heart surface as printed", "[expression][grammar][heart]") {
+  const expression h = parse(heart_equation);
+  CHECK(to_string(h) == "(x^2 + 2.25*y^2 + z^2 - 1)^3 - x^2*z^3 - 0.1125*y^2*z^3");
+  CHECK(h(0.0, 0.0, 0.0) == -1); // inside
+  CHECK(h(0.0, 0.0, 1.0) == 0);  // on it: the top and the side
+  CHECK(h(1.0, 0.0, 0.0) == 0);
+  CHECK(h(0.0, 0.0, 1.5) > 0); // outside
+  for (int k = 0; k < 60; ++k) {
+    const double x = -1.5 + (k % 7) / 2.0, y = -1.0 + (k % 5) / 2.0, z = -1.25 + (k % 6) / 2.0;
+    INFO("(" << x << ", " << y << ", " << z << ")");
+    CHECK(h(x, y, z) == heart(x, y, z));
+    const iv ix(x, x + 0.125), iy(y - 0.25, y), iz(z);
+    CHECK(h(ix, iy, iz) == heart(ix, iy, iz));
+    const auto dz = dual<double>::variable(z);
+    CHECK(h(dual<double>(x), dual<double>(y), dz).derivative() ==
+          heart(dual<double>(x), dual<double>(y), dz).derivative());
+  }
+}
+
 TEST_CASE("every error names the problem and its column", "[expression][errors]") {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"sine(x)", "unknown function 'sine' at column 1"},
@@ -152,7 +258,20 @@ TEST_CASE("every error names the problem and its column", "[expression][errors]"
       {"pow(x)", "'pow' takes 2 arguments, not 1 at column 1"},
       {"sqrt(x, y)", "'sqrt' takes 1 argument, not 2 at column 1"},
       {"max(x)", "'max' takes 2 or more arguments, not 1 at column 1"},
-      {"1/2x", "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4"},
+      {"x/2y", "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4"},
+      {"9/4 2", "expected an operator before '2' at column 5"},
+      {"1/0x", "'1/0' is not finite at column 1"},
+      {"2ex", "unknown name 'ex' (the variables are x, y and z) at column 2"},
+      {"ex(x)", "unknown function 'ex' at column 1"},
+      {"2E", "unknown name 'E' (the variables are x, y and z) at column 2"},
+      {"2E-x", "unknown name 'E' (the variables are x, y and z) at column 2"},
+      {"1e3e3", "unknown name 'e3' (the variables are x, y and z) at column 4"},
+      {"2e+", "expected an expression after '+' at column 3"},
+      {"2e-", "expected an expression after '-' at column 3"},
+      {"2e 3", "expected an operator before '3' at column 4"},
+      {"2e3.5", "expected an operator before '.5' at column 4"},
+      {"2e-3.5", "expected an operator before '.5' at column 5"},
+      {"1e99999999999999999999", "number '1e99999999999999999999' is out of range at column 1"},
       {"x 2", "expected an operator before '2' at column 3"},
       {"(x + 1)2", "expected an operator before '2' at column 8"},
       {"1.5.5", "expected an operator before '.5' at column 4"},

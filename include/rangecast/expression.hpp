@@ -14,12 +14,22 @@
 //   primary  := number | x | y | z | pi | e | '(' sum ')'
 //             | sqr sqrt exp log sin cos abs '(' sum ')'
 //             | min max '(' sum (',' sum)+ ')' | pow '(' sum ',' sum ')'
-// Numbers are decimal or scientific (2, .5, 1.5e-3). The exponent of ^ (and
-// pow's second argument) must be a constant integer. Implicit
-// multiplication takes a factor that starts with a name or '(' (4x^2,
-// 2(x + y), (x + 1)(x - 1), x^2y^2, and xyz, a run of the variables' letters,
-// is x*y*z); a number as the right factor needs an explicit '*', and a
-// factor right after a division is refused as ambiguous (is 1/2x 1/(2x)?).
+// Numbers are decimal or scientific (2, .5, 5., 1.5e-3, 2E+3). A number's
+// exponent is read as C reads it, an e or E followed by digits or by a sign
+// and digits; any other e after a number is the constant e, a factor: 2e-3x
+// is 0.002x, 2e-x is 2e - x, 2e is 2*e. Names are whole words (2ex is the
+// unknown name 'ex': write 2e x), so that a misspelt exp is not e*x. The
+// exponent of ^ (and pow's second argument) must be a constant integer.
+// Implicit multiplication takes a factor that starts with a name or '('
+// (4x^2, 2(x + y), (x + 1)(x - 1), x^2y^2, and xyz, a run of the variables'
+// letters, is x*y*z); a number as the right factor needs an explicit '*'.
+// Right after a division a factor is taken only if the division is a numeric
+// fraction, a number literal over a number literal that starts a product
+// (the first may carry the term's sign): it is the factor's coefficient, as
+// printed equations write them, so 9/4 y^2, 1/2x, 9/4(y + 1) and -9/80 z are
+// (9/4)*y^2, (1/2)*x, (9/4)*(y + 1) and (-9/80)*z. After any other division
+// (x/2y, pi/2x, 1/2^3x, 9/-4y, 9/4/2y, 2*1/2x, 9/4 y/2x) a factor is refused
+// as ambiguous: which of x/(2y) and (x/2)y is meant, the text does not say.
 // Anything else throws parse_error, a std::invalid_argument whose message
 // names the problem and its 1-based column, counted in bytes.
 //
@@ -410,12 +420,17 @@ private:
     int variable = 0;
     const tape_function* function = nullptr;
   };
+  /// How a value was written, for the numeric fractions of product(): a
+  /// number literal, one behind unary signs (-9), or anything else (9^2,
+  /// (9), 2*3, pi, x).
+  enum class spelling : std::uint8_t { other, literal, signed_literal };
   /// A parsed operand: a constant, or a node. [begin, end) is its text.
   struct value {
     bool is_constant;
     double c;
     std::uint32_t node;
     std::size_t begin, end;
+    spelling written = spelling::other;
   };
 
   static std::size_t column(const token& t) { return t.begin + 1; }
@@ -463,8 +478,8 @@ private:
     token_.end = p + 1;
   }
 
-  /// digits [. digits] [e [+-] digits], or . digits [...]; an 'e' not
-  /// followed by an exponent is the constant e (2e is 2*e).
+  /// digits [. digits] [(e | E) [+-] digits], or . digits [...]; an e not
+  /// followed by digits, signed or not, is the constant e (2e-x is 2*e - x).
   void number(std::size_t p) {
     std::size_t q = p;
     while (q < text_.size() && is_digit(text_[q]))
@@ -562,17 +577,22 @@ private:
 
   value product() {
     value v = unary();
-    bool after_division = false;
+    bool after_ambiguous_division = false; // one no factor may follow
     for (;;) {
       if (token_.kind == token_kind::times || token_.kind == token_kind::divide) {
         const bool divide = token_.kind == token_kind::divide;
         advance();
         const value w = unary();
+        // A numeric fraction (9/4, -9/80) is a coefficient: a factor may
+        // follow it. v is still as written only if it is the product's
+        // first operand (binary() makes every result spelling::other).
+        const bool numeric_fraction =
+            divide && v.written != spelling::other && w.written == spelling::literal;
         v = binary(divide ? tape_op::div : tape_op::mul, v, w);
-        after_division = divide;
+        after_ambiguous_division = divide && !numeric_fraction;
       } else if (starts_factor(token_.kind)) {
         // Implicit multiplication.
-        if (after_division)
+        if (after_ambiguous_division)
           throw parse_error("a factor right after a division is ambiguous (write a/(b*c) or "
                             "a/b*c)",
                             column(token_));
@@ -592,8 +612,11 @@ private:
     const nesting guard(*this);
     advance();
     value v = unary();
-    if (op.kind == token_kind::minus) return apply(tape_op::neg, v, 0, op.begin, v.end);
+    const spelling written =
+        v.written == spelling::other ? spelling::other : spelling::signed_literal;
+    if (op.kind == token_kind::minus) v = apply(tape_op::neg, v, 0, op.begin, v.end);
     v.begin = op.begin;
+    v.written = written;
     return v;
   }
 
@@ -613,6 +636,8 @@ private:
     const token t = token_;
     switch (t.kind) {
     case token_kind::number:
+      advance();
+      return {true, t.number, 0, t.begin, t.end, spelling::literal};
     case token_kind::constant:
       advance();
       return {true, t.number, 0, t.begin, t.end};
@@ -626,6 +651,7 @@ private:
       close(t);
       v.begin = t.begin;
       v.end = previous_.end;
+      v.written = spelling::other; // (9)/4 x is no numeric fraction
       return v;
     }
     case token_kind::function:
