@@ -1,6 +1,6 @@
 // Tests for rangecast/expression.hpp, the parser and the tape: the grammar
 // (precedence, associativity, implicit multiplication, numeric fractions as
-// coefficients, numbers and their exponents, names),
+// coefficients, numbers and their exponents, names, the README's forms),
 // every error message with its column, sharing and folding as counted
 // instructions, to_string read back, the limits that keep any input from
 // exhausting the stack, every number type, and the tape in the root finders.
@@ -14,6 +14,7 @@
 #include <rangecast/roots.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -57,6 +58,18 @@ const auto heart = [](const auto& x, const auto& y, const auto& z) {
          9.0 / 80 * sqr(y) * pow(z, 3);
 };
 constexpr const char* heart_equation = "(x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3";
+
+/// The equation's tape gives the bits of f, the C++ expression it stands
+/// for, at a few points (x > 0 at each, for sqrt and log).
+template <class F>
+void check_means(const std::string& equation, F f) {
+  const expression h = parse(equation);
+  static constexpr double points[][3] = {{0.3, -0.6, 1.1}, {1.7, 2.5, -0.2}, {0.9, 0.1, -0.45}};
+  for (const auto& [x, y, z] : points) {
+    INFO(equation << " at (" << x << ", " << y << ", " << z << ")");
+    CHECK(h(x, y, z) == f(x, y, z));
+  }
+}
 
 } // namespace
 
@@ -224,6 +237,75 @@ TEST_CASE("the heart surface as printed", "[expression][grammar][heart]") {
     CHECK(h(dual<double>(x), dual<double>(y), dz).derivative() ==
           heart(dual<double>(x), dual<double>(y), dz).derivative());
   }
+}
+
+TEST_CASE("the README's syntax, form by form", "[expression][readme]") {
+  // "numbers (2, .5, 1.5e-3), pi, e, + - * /"
+  check_means("2", [](double, double, double) { return 2.0; });
+  check_means(".5", [](double, double, double) { return 0.5; });
+  check_means("1.5e-3", [](double, double, double) { return 1.5e-3; });
+  check_means("pi", [](double, double, double) { return std::numbers::pi; });
+  check_means("e", [](double, double, double) { return std::numbers::e; });
+  check_means("x + y", [](double x, double y, double) { return x + y; });
+  check_means("x - y", [](double x, double y, double) { return x - y; });
+  check_means("x * y", [](double x, double y, double) { return x * y; });
+  check_means("x / y", [](double x, double y, double) { return x / y; });
+  // "^ with a constant integer exponent (-x^2 is -(x^2), 2^3^2 is 2^9)"
+  check_means("-x^2", [](double x, double, double) { return -(x * x); });
+  check_means("-(x^2)", [](double x, double, double) { return -(x * x); });
+  check_means("2^3^2", [](double, double, double) { return 512.0; });
+  check_means("2^9", [](double, double, double) { return 512.0; });
+  check_means("y^5", [](double, double y, double) { return rangecast::pow(y, 5); });
+  // "sqr sqrt exp log sin cos abs min max pow(x, n)"
+  check_means("sqr(y)", [](double, double y, double) { return y * y; });
+  check_means("sqrt(x)", [](double x, double, double) { return std::sqrt(x); });
+  check_means("exp(y)", [](double, double y, double) { return std::exp(y); });
+  check_means("log(x)", [](double x, double, double) { return std::log(x); });
+  check_means("sin(y)", [](double, double y, double) { return std::sin(y); });
+  check_means("cos(y)", [](double, double y, double) { return std::cos(y); });
+  check_means("abs(y)", [](double, double y, double) { return std::fabs(y); });
+  check_means("min(x, y)", [](double x, double y, double) { return std::min(x, y); });
+  check_means("max(x, y)", [](double x, double y, double) { return std::max(x, y); });
+  check_means("pow(x, 3)", [](double x, double, double) { return rangecast::pow(x, 3); });
+  check_means("pow(y, -2)", [](double, double y, double) { return rangecast::pow(y, -2); });
+  // "a factor that starts with a name or ( multiplies (4x^2, 2(x + y), (x + 1)(x - 1), xyz)"
+  check_means("4x^2", [](double x, double, double) { return 4 * (x * x); });
+  check_means("2(x + y)", [](double x, double y, double) { return 2 * (x + y); });
+  check_means("(x + 1)(x - 1)", [](double x, double, double) { return (x + 1) * (x - 1); });
+  check_means("xyz", [](double x, double y, double z) { return x * y * z; });
+  // "e or E then digits or a sign and digits (2E+3); any other e is the
+  // constant (2e-3x is 0.002x, 2e-x is 2e - x)"
+  check_means("2E+3", [](double, double, double) { return 2000.0; });
+  for (const char* form : {"2e-3x", "0.002x"})
+    check_means(form, [](double x, double, double) { return 0.002 * x; });
+  for (const char* form : {"2e-x", "2e - x"})
+    check_means(form, [](double x, double, double) { return 2 * std::numbers::e - x; });
+  // "a numeric fraction, number over number: it is the factor's coefficient
+  // (9/4 y^2 is (9/4)y^2, 1/2x is (1/2)x), so the heart ... reads as printed"
+  for (const char* form : {"9/4 y^2", "(9/4)y^2"})
+    check_means(form, [](double, double y, double) { return 9.0 / 4 * (y * y); });
+  for (const char* form : {"1/2x", "(1/2)x"})
+    check_means(form, [](double x, double, double) { return 1.0 / 2 * x; });
+  check_means(heart_equation, [](double x, double y, double z) { return heart(x, y, z); });
+  // "any other (x/2y) is refused as ambiguous"; "unknown function 'sine' at column 1"
+  CHECK(error_of("x/2y") ==
+        "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4");
+  CHECK(error_of("sine(x)") == "unknown function 'sine' at column 1");
+
+  // The three equations rendered in "Your own equation".
+  check_means("sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)", [](double x, double y, double z) {
+    return std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) + std::sin(z) * std::cos(x);
+  });
+  check_means("max(x^2 + y^2 + z^2 - 1, 0.25 - min(y^2 + z^2, z^2 + x^2, x^2 + y^2))",
+              [](double x, double y, double z) {
+                return std::max(
+                    x * x + y * y + z * z - 1,
+                    0.25 - std::min(std::min(y * y + z * z, z * z + x * x), x * x + y * y));
+              });
+  check_means("x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3", [](double x, double y, double z) {
+    using rangecast::pow;
+    return pow(x, 4) + pow(y, 4) + pow(z, 4) - (x * x + y * y + z * z) + 0.3;
+  });
 }
 
 TEST_CASE("every error names the problem and its column", "[expression][errors]") {
