@@ -1,5 +1,6 @@
 // Tests for rangecast/expression.hpp, the parser and the tape: the grammar
-// (precedence, associativity, implicit multiplication, numbers, names),
+// (precedence, associativity, implicit multiplication, numeric fractions as
+// coefficients, numbers and their exponents, names, the README's forms),
 // every error message with its column, sharing and folding as counted
 // instructions, to_string read back, the limits that keep any input from
 // exhausting the stack, every number type, and the tape in the root finders.
@@ -13,10 +14,12 @@
 #include <rangecast/roots.hpp>
 #include <rangecast/surfaces.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace rangecast;
@@ -46,6 +49,26 @@ bool same_results(const expression& a, const expression& b, double x, double y, 
            j = b(iv(x - 0.5, x), iv(y, y + 0.25), iv(z));
   return (u == v || (std::isnan(u) && std::isnan(v))) && std::signbit(u) == std::signbit(v) &&
          i.lower() == j.lower() && i.upper() == j.upper();
+}
+
+/// The heart surface as printed, (x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 -
+/// 9/80 y^2 z^3, as a C++ lambda with double literals.
+const auto heart = [](const auto& x, const auto& y, const auto& z) {
+  return pow(sqr(x) + 9.0 / 4 * sqr(y) + sqr(z) - 1.0, 3) - sqr(x) * pow(z, 3) -
+         9.0 / 80 * sqr(y) * pow(z, 3);
+};
+constexpr const char* heart_equation = "(x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3";
+
+/// The equation's tape gives the bits of f, the C++ expression it stands
+/// for, at a few points (x > 0 at each, for sqrt and log).
+template <class F>
+void check_means(const std::string& equation, F f) {
+  const expression h = parse(equation);
+  static constexpr double points[][3] = {{0.3, -0.6, 1.1}, {1.7, 2.5, -0.2}, {0.9, 0.1, -0.45}};
+  for (const auto& [x, y, z] : points) {
+    INFO(equation << " at (" << x << ", " << y << ", " << z << ")");
+    CHECK(h(x, y, z) == f(x, y, z));
+  }
 }
 
 } // namespace
@@ -120,6 +143,171 @@ TEST_CASE("numbers, names and functions", "[expression][grammar]") {
   CHECK(to_string(parse("pow(x, 3)")) == "x^3");
 }
 
+TEST_CASE("a number's exponent is read as C reads it, any other e is the constant",
+          "[expression][grammar][numbers]") {
+  const double x = 0.7, y = -1.3, z = 0.4;
+  constexpr double e = std::numbers::e;
+  // e or E, then digits or a sign and digits: the exponent.
+  CHECK(at("2e3", x, y, z) == 2000);
+  CHECK(at("2E3", x, y, z) == 2000);
+  CHECK(at("2e+3", x, y, z) == 2000);
+  CHECK(at("2e-3", x, y, z) == 2e-3);
+  CHECK(at("1.5e-3", x, y, z) == 1.5e-3);
+  CHECK(at(".5e1", x, y, z) == 5);
+  CHECK(at("2.e3", x, y, z) == 2000);
+  CHECK(at("1e0010", x, y, z) == 1e10);
+  CHECK(at("2e-3x", x, y, z) == 2e-3 * x);
+  CHECK(at("2e-3y^2", x, y, z) == 2e-3 * (y * y));
+  CHECK(at("2e3x", x, y, z) == 2e3 * x);
+  // Any other e is the constant, a factor of its own.
+  CHECK(at("2e", x, y, z) == 2 * e);
+  CHECK(at("2e-x", x, y, z) == 2 * e - x);
+  CHECK(at("2e+x", x, y, z) == 2 * e + x);
+  CHECK(at("2e--3", x, y, z) == 2 * e - -3);
+  CHECK(at("2e - 3", x, y, z) == 2 * e - 3);
+  CHECK(at("2e -3x", x, y, z) == 2 * e - 3 * x);
+  CHECK(at("2e x", x, y, z) == 2 * e * x);
+  CHECK(at("2e(x)", x, y, z) == 2 * e * x);
+  CHECK(at("2e^2", x, y, z) == 2 * (e * e)); // the power is e's
+  CHECK(at("2e-3e", x, y, z) == 2e-3 * e);
+  CHECK(at("e-3", x, y, z) == e - 3);
+  CHECK(at("x e-3", x, y, z) == x * e - 3);
+  // The literal is the nearest double to its text, however it is spelled.
+  CHECK(parse("0.002x + 2e-3x + 20e-4x").operations() == 3); // one 0.002*x, shared
+  CHECK(to_string(parse("2e-x")) == "5.43656365691809 - x");
+}
+
+TEST_CASE("a numeric fraction right before a factor is its coefficient", "[expression][grammar]") {
+  const double x = 0.7, y = -1.3, z = 0.4;
+  CHECK(at("9/4 y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("9/4y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("9 / 4 y^2", x, y, z) == 9.0 / 4 * (y * y));
+  CHECK(at("1/2x", 4, 0, 0) == 2); // (1/2)x, not 1/(2x) = 0.125
+  CHECK(at("1/3x", x, y, z) == 1.0 / 3 * x);
+  CHECK(at("1.5/2 x", x, y, z) == 1.5 / 2 * x);
+  CHECK(at("1e3/4 x", x, y, z) == 1e3 / 4 * x);
+  CHECK(at("1/2e-1x", x, y, z) == 1 / 2e-1 * x);
+  CHECK(at("1/2e", x, y, z) == 1.0 / 2 * std::numbers::e);
+  CHECK(at("1/2 pi", x, y, z) == 1.0 / 2 * std::numbers::pi);
+  CHECK(at("-9/4 y^2", x, y, z) == -9.0 / 4 * (y * y));
+  CHECK(at("+9/4 y", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("--9/4 y", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("x - 9/4 y^2", x, y, z) == x - 9.0 / 4 * (y * y));
+  CHECK(at("x^2 + -9/4 y", x, y, z) == x * x + -9.0 / 4 * y);
+  CHECK(at("9/4(y + 1)", x, y, z) == 9.0 / 4 * (y + 1));
+  CHECK(at("1/2(x)", x, y, z) == 1.0 / 2 * x);
+  CHECK(at("1/3 sin(x)", x, y, z) == 1.0 / 3 * std::sin(x));
+  CHECK(at("2/3 xyz", x, y, z) == 2.0 / 3 * x * y * z);
+  CHECK(at("9/80 y^2 z^3", x, y, z) == 9.0 / 80 * (y * y) * rangecast::pow(z, 3));
+  CHECK(at("(9/4 y)", x, y, z) == 9.0 / 4 * y);
+  CHECK(at("sin(1/2x)", x, y, z) == std::sin(1.0 / 2 * x));
+  CHECK(at("1/2 x/4", x, y, z) == 1.0 / 2 * x / 4);
+  // After any other division a factor is refused, at its column: a name or a
+  // power in the fraction, a signed denominator, parentheses, a second
+  // division, a factor before the numerator.
+  const std::vector<std::pair<std::string, int>> ambiguous{
+      {"x/2 y", 5},  {"2/x y", 5},  {"pi/2x", 5},  {"1/2^3x", 6},   {"2^3/4x", 6},
+      {"9/-4y", 5},  {"9/4/2y", 6}, {"2*1/2x", 6}, {"9/4 y/2x", 8}, {"(9)/4x", 6},
+      {"9/(4)x", 6}, {"x^9/4y", 6}, {"x*9/4 y", 7}};
+  for (const auto& [text, column] : ambiguous) {
+    INFO("[" << text << "]");
+    CHECK(error_of(text) ==
+          "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column " +
+              std::to_string(column));
+  }
+  // The fraction is folded, as 9.0 / 4 is: one multiplication remains.
+  CHECK(to_string(parse("9/4 y^2")) == "2.25*y^2");
+  CHECK(parse("1/2x").operations() == 1);
+}
+
+TEST_CASE("the heart surface as printed", "[expression][grammar][heart]") {
+  const expression h = parse(heart_equation);
+  CHECK(to_string(h) == "(x^2 + 2.25*y^2 + z^2 - 1)^3 - x^2*z^3 - 0.1125*y^2*z^3");
+  CHECK(h(0.0, 0.0, 0.0) == -1); // inside
+  CHECK(h(0.0, 0.0, 1.0) == 0);  // on it: the top and the side
+  CHECK(h(1.0, 0.0, 0.0) == 0);
+  CHECK(h(0.0, 0.0, 1.5) > 0); // outside
+  for (int k = 0; k < 60; ++k) {
+    const double x = -1.5 + (k % 7) / 2.0, y = -1.0 + (k % 5) / 2.0, z = -1.25 + (k % 6) / 2.0;
+    INFO("(" << x << ", " << y << ", " << z << ")");
+    CHECK(h(x, y, z) == heart(x, y, z));
+    const iv ix(x, x + 0.125), iy(y - 0.25, y), iz(z);
+    CHECK(h(ix, iy, iz) == heart(ix, iy, iz));
+    const auto dz = dual<double>::variable(z);
+    CHECK(h(dual<double>(x), dual<double>(y), dz).derivative() ==
+          heart(dual<double>(x), dual<double>(y), dz).derivative());
+  }
+}
+
+TEST_CASE("the README's syntax, form by form", "[expression][readme]") {
+  // "numbers (2, .5, 1.5e-3), pi, e, + - * /"
+  check_means("2", [](double, double, double) { return 2.0; });
+  check_means(".5", [](double, double, double) { return 0.5; });
+  check_means("1.5e-3", [](double, double, double) { return 1.5e-3; });
+  check_means("pi", [](double, double, double) { return std::numbers::pi; });
+  check_means("e", [](double, double, double) { return std::numbers::e; });
+  check_means("x + y", [](double x, double y, double) { return x + y; });
+  check_means("x - y", [](double x, double y, double) { return x - y; });
+  check_means("x * y", [](double x, double y, double) { return x * y; });
+  check_means("x / y", [](double x, double y, double) { return x / y; });
+  // "^ with a constant integer exponent (-x^2 is -(x^2), 2^3^2 is 2^9)"
+  check_means("-x^2", [](double x, double, double) { return -(x * x); });
+  check_means("-(x^2)", [](double x, double, double) { return -(x * x); });
+  check_means("2^3^2", [](double, double, double) { return 512.0; });
+  check_means("2^9", [](double, double, double) { return 512.0; });
+  check_means("y^5", [](double, double y, double) { return rangecast::pow(y, 5); });
+  // "sqr sqrt exp log sin cos abs min max pow(x, n)"
+  check_means("sqr(y)", [](double, double y, double) { return y * y; });
+  check_means("sqrt(x)", [](double x, double, double) { return std::sqrt(x); });
+  check_means("exp(y)", [](double, double y, double) { return std::exp(y); });
+  check_means("log(x)", [](double x, double, double) { return std::log(x); });
+  check_means("sin(y)", [](double, double y, double) { return std::sin(y); });
+  check_means("cos(y)", [](double, double y, double) { return std::cos(y); });
+  check_means("abs(y)", [](double, double y, double) { return std::fabs(y); });
+  check_means("min(x, y)", [](double x, double y, double) { return std::min(x, y); });
+  check_means("max(x, y)", [](double x, double y, double) { return std::max(x, y); });
+  check_means("pow(x, 3)", [](double x, double, double) { return rangecast::pow(x, 3); });
+  check_means("pow(y, -2)", [](double, double y, double) { return rangecast::pow(y, -2); });
+  // "a factor that starts with a name or ( multiplies (4x^2, 2(x + y), (x + 1)(x - 1), xyz)"
+  check_means("4x^2", [](double x, double, double) { return 4 * (x * x); });
+  check_means("2(x + y)", [](double x, double y, double) { return 2 * (x + y); });
+  check_means("(x + 1)(x - 1)", [](double x, double, double) { return (x + 1) * (x - 1); });
+  check_means("xyz", [](double x, double y, double z) { return x * y * z; });
+  // "e or E then digits or a sign and digits (2E+3); any other e is the
+  // constant (2e-3x is 0.002x, 2e-x is 2e - x)"
+  check_means("2E+3", [](double, double, double) { return 2000.0; });
+  for (const char* form : {"2e-3x", "0.002x"})
+    check_means(form, [](double x, double, double) { return 0.002 * x; });
+  for (const char* form : {"2e-x", "2e - x"})
+    check_means(form, [](double x, double, double) { return 2 * std::numbers::e - x; });
+  // "a numeric fraction, number over number: it is the factor's coefficient
+  // (9/4 y^2 is (9/4)y^2, 1/2x is (1/2)x), so the heart ... reads as printed"
+  for (const char* form : {"9/4 y^2", "(9/4)y^2"})
+    check_means(form, [](double, double y, double) { return 9.0 / 4 * (y * y); });
+  for (const char* form : {"1/2x", "(1/2)x"})
+    check_means(form, [](double x, double, double) { return 1.0 / 2 * x; });
+  check_means(heart_equation, [](double x, double y, double z) { return heart(x, y, z); });
+  // "any other (x/2y) is refused as ambiguous"; "unknown function 'sine' at column 1"
+  CHECK(error_of("x/2y") ==
+        "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4");
+  CHECK(error_of("sine(x)") == "unknown function 'sine' at column 1");
+
+  // The three equations rendered in "Your own equation".
+  check_means("sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)", [](double x, double y, double z) {
+    return std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) + std::sin(z) * std::cos(x);
+  });
+  check_means("max(x^2 + y^2 + z^2 - 1, 0.25 - min(y^2 + z^2, z^2 + x^2, x^2 + y^2))",
+              [](double x, double y, double z) {
+                return std::max(
+                    x * x + y * y + z * z - 1,
+                    0.25 - std::min(std::min(y * y + z * z, z * z + x * x), x * x + y * y));
+              });
+  check_means("x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3", [](double x, double y, double z) {
+    using rangecast::pow;
+    return pow(x, 4) + pow(y, 4) + pow(z, 4) - (x * x + y * y + z * z) + 0.3;
+  });
+}
+
 TEST_CASE("every error names the problem and its column", "[expression][errors]") {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"sine(x)", "unknown function 'sine' at column 1"},
@@ -152,7 +340,20 @@ TEST_CASE("every error names the problem and its column", "[expression][errors]"
       {"pow(x)", "'pow' takes 2 arguments, not 1 at column 1"},
       {"sqrt(x, y)", "'sqrt' takes 1 argument, not 2 at column 1"},
       {"max(x)", "'max' takes 2 or more arguments, not 1 at column 1"},
-      {"1/2x", "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4"},
+      {"x/2y", "a factor right after a division is ambiguous (write a/(b*c) or a/b*c) at column 4"},
+      {"9/4 2", "expected an operator before '2' at column 5"},
+      {"1/0x", "'1/0' is not finite at column 1"},
+      {"2ex", "unknown name 'ex' (the variables are x, y and z) at column 2"},
+      {"ex(x)", "unknown function 'ex' at column 1"},
+      {"2E", "unknown name 'E' (the variables are x, y and z) at column 2"},
+      {"2E-x", "unknown name 'E' (the variables are x, y and z) at column 2"},
+      {"1e3e3", "unknown name 'e3' (the variables are x, y and z) at column 4"},
+      {"2e+", "expected an expression after '+' at column 3"},
+      {"2e-", "expected an expression after '-' at column 3"},
+      {"2e 3", "expected an operator before '3' at column 4"},
+      {"2e3.5", "expected an operator before '.5' at column 4"},
+      {"2e-3.5", "expected an operator before '.5' at column 5"},
+      {"1e99999999999999999999", "number '1e99999999999999999999' is out of range at column 1"},
       {"x 2", "expected an operator before '2' at column 3"},
       {"(x + 1)2", "expected an operator before '2' at column 8"},
       {"1.5.5", "expected an operator before '.5' at column 4"},
