@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-#include <utility>
 #include <vector>
 
 #include <OpenImageIO/imagebuf.h>
@@ -24,12 +23,17 @@ namespace rangecast::images {
 namespace oiio = OIIO;
 namespace fs = std::filesystem;
 
-/// Writes buf to path through a temporary name in the same directory and a
-/// rename, so an interrupted run never leaves half an image.
+/// The hidden name write_image writes path's image under before renaming it
+/// into place: ".NAME.partial.EXT" in the same directory.
+inline fs::path partial_path(const fs::path& path) {
+  return path.parent_path() / ("." + path.stem().string() + ".partial" + path.extension().string());
+}
+
+/// Writes buf to path through partial_path(path) and a rename, so an
+/// interrupted run never leaves half an image.
 inline void write_image(oiio::ImageBuf& buf, const std::string& path, oiio::TypeDesc format) {
   const fs::path p(path);
-  const fs::path tmp =
-      p.parent_path() / ("." + p.stem().string() + ".partial" + p.extension().string());
+  const fs::path tmp = partial_path(p);
   if (!buf.write(tmp.string(), format)) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -61,6 +65,15 @@ inline float to_srgb(float linear) {
 inline float luma(const glm::vec3& linear) {
   return glm::dot(linear, glm::vec3(0.2126f, 0.7152f, 0.0722f));
 }
+
+// The bytes a pixel each image function below holds at its peak (the image
+// and the arrays it is made from), for estimates before a render. Writing
+// one holds less than color_image_bytes: the image, and for an 8-bit file
+// its 8-bit copy.
+inline constexpr std::size_t color_image_bytes = 2 * 3 * sizeof(float);
+inline constexpr std::size_t cost_image_bytes = (1 + 1 + 3) * sizeof(float);
+inline constexpr std::size_t levels_image_bytes = (1 + 1 + 3 + 3 + 3) * sizeof(float);
+inline constexpr std::size_t depth_image_bytes = sizeof(float);
 
 /// The colour image: linear floats for EXR, sRGB for 8-bit formats.
 inline oiio::ImageBuf color_image(const frame& f, bool linear) {
@@ -177,29 +190,51 @@ inline oiio::ImageBuf depth_image(const frame& f) {
   return buf;
 }
 
-/// Tiles in a grid, each with its label below; labels need the DejaVu font
-/// (scripts/setup installs it) and are left out, with a warning, without it.
-inline oiio::ImageBuf
-contact_sheet(const std::vector<std::pair<std::string, oiio::ImageBuf>>& tiles, int columns) {
-  const int w = tiles.front().second.spec().width, h = tiles.front().second.spec().height;
-  const int label = std::max(18, h / 10), rows = int(tiles.size() + columns - 1) / columns;
-  oiio::ImageBuf sheet(oiio::ImageSpec(columns * w, rows * (h + label), 3, oiio::TypeDesc::FLOAT));
-  const float white[3] = {1, 1, 1};
-  oiio::ImageBufAlgo::fill(sheet, white);
-  bool warned = false;
-  for (std::size_t k = 0; k < tiles.size(); ++k) {
-    const int x = int(k % columns) * w, y = int(k / columns) * (h + label);
-    oiio::ImageBufAlgo::paste(sheet, x, y, 0, 0, tiles[k].second);
+/// Tiles in a grid, each with its label below, filled as the tiles are made
+/// so that none need be kept. 8-bit, as the sheets are written: a quarter of
+/// the memory of a float sheet, with the same tiles (their floats rounded to
+/// 8 bits once, here instead of in the write; a label's antialiased edge
+/// may differ by a level). Labels need the DejaVu font (scripts/setup
+/// installs it) and are left out, with a warning, without it.
+class contact_sheet {
+public:
+  contact_sheet(int tile_width, int tile_height, int tiles, int columns)
+      : columns_(columns), w_(tile_width), h_(tile_height), label_(label_height(tile_height)),
+        sheet_(oiio::ImageSpec(columns * tile_width, rows(tiles, columns) * (h_ + label_), 3,
+                               oiio::TypeDesc::UINT8)) {
+    const float white[3] = {1, 1, 1};
+    oiio::ImageBufAlgo::fill(sheet_, white);
+  }
+
+  /// The memory the sheet takes, for estimates before a render.
+  static double bytes(int tile_width, int tile_height, int tiles, int columns) {
+    return 3.0 * columns * tile_width * rows(tiles, columns) *
+           (tile_height + label_height(tile_height));
+  }
+
+  /// Tile k (from 0, row by row) and its label.
+  void place(int k, const std::string& label, const oiio::ImageBuf& tile) {
+    const int x = k % columns_ * w_, y = k / columns_ * (h_ + label_);
+    oiio::ImageBufAlgo::paste(sheet_, x, y, 0, 0, tile);
     const float ink[3] = {0.1f, 0.1f, 0.1f};
-    if (!oiio::ImageBufAlgo::render_text(sheet, x + w / 2, y + h + label * 3 / 4, tiles[k].first,
-                                         label * 3 / 5, "DejaVuSans", ink,
+    if (!oiio::ImageBufAlgo::render_text(sheet_, x + w_ / 2, y + h_ + label_ * 3 / 4, label,
+                                         label_ * 3 / 5, "DejaVuSans", ink,
                                          oiio::ImageBufAlgo::TextAlignX::Center) &&
-        !warned) {
-      std::cerr << "warning: no font for labels (" << sheet.geterror() << ")\n";
-      warned = true;
+        !warned_) {
+      std::cerr << "warning: no font for labels (" << sheet_.geterror() << ")\n";
+      warned_ = true;
     }
   }
-  return sheet;
-}
+
+  oiio::ImageBuf& image() { return sheet_; }
+
+private:
+  static int label_height(int tile_height) { return std::max(18, tile_height / 10); }
+  static int rows(int tiles, int columns) { return (tiles + columns - 1) / columns; }
+
+  int columns_, w_, h_, label_;
+  oiio::ImageBuf sheet_;
+  bool warned_ = false;
+};
 
 } // namespace rangecast::images

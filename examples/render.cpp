@@ -3,9 +3,13 @@
 // renders all nine at 512x512 into out/, with cost heatmaps and a labelled
 // contact sheet.
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <climits>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -48,7 +52,7 @@ struct settings {
   std::string out_dir = "out";
   bool out_dir_given = false;
   std::string output, depth, heatmap, levels; // single-surface outputs
-  bool quiet = false;
+  bool quiet = false, dry_run = false;
   std::string equation, box, eye, target; // --equation and its view
   double fov = 32;
 };
@@ -58,6 +62,9 @@ std::vector<std::string> surface_names() {
   surfaces::for_each([&](auto s) { names.emplace_back(s.name); });
   return names;
 }
+
+/// The contact sheets of --surface all: three surfaces a row.
+constexpr int sheet_columns = 3;
 
 /// The largest side render() accepts.
 constexpr int max_side = 1 << 20;
@@ -80,20 +87,38 @@ std::pair<int, int> parse_size(const std::string& text) {
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
-/// Refuses, before any work, a size whose frame and images would not fit in
-/// this machine's memory: the frame's buffers, and the colour, cost and
-/// depth images made from it (about 3 x 4 floats a pixel, with one spare
-/// conversion buffer).
-void check_memory(int width, int height) {
-  const double pixels = double(width) * double(height);
-  const double bytes = pixels * double(frame::bytes_per_pixel + 4 * 3 * sizeof(float));
+/// The most memory a run holds at once, beyond what any run holds, in
+/// bytes: the frame, which the render fills in place, and the largest of
+/// the images made from it, one at a time, each written and dropped before
+/// the next; with --surface all, also its contact sheets, filled as the
+/// surfaces are done.
+double peak_bytes(const settings& s, bool all) {
+  std::size_t image = color_image_bytes;
+  if (all || !s.heatmap.empty()) image = std::max(image, cost_image_bytes);
+  if (!s.depth.empty()) image = std::max(image, depth_image_bytes);
+  if ((all && s.render.beams) || !s.levels.empty()) image = std::max(image, levels_image_bytes);
+  double bytes =
+      double(s.render.width) * double(s.render.height) * double(frame::bytes_per_pixel + image);
+  if (all)
+    bytes +=
+        (s.render.beams ? 3 : 2) * contact_sheet::bytes(s.render.width, s.render.height,
+                                                        int(surface_names().size()), sheet_columns);
+  // 5% for what this leaves out: the allocator's and OpenImageIO's own
+  // buffers, the render's per-thread tile buffers.
+  return 1.05 * bytes;
+}
+
+/// Refuses, before any work, a run that would not fit in this machine's
+/// memory (peak_bytes).
+void check_memory(const settings& s, bool all, double bytes) {
   const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   if (memory > 0 && bytes > 0.8 * memory) {
-    char text[200];
+    char text[240];
     std::snprintf(text, sizeof text,
-                  "--size %dx%d needs about %.1f GiB for the frame and its images; this machine "
-                  "has %.1f GiB",
-                  width, height, bytes / double(1 << 30), memory / double(1 << 30));
+                  "--size %dx%d needs about %.1f GiB for the frame and its images%s; this "
+                  "machine has %.1f GiB",
+                  s.render.width, s.render.height, bytes / double(1 << 30),
+                  all ? " and the contact sheets of --surface all" : "", memory / double(1 << 30));
     throw usage_error(text);
   }
 }
@@ -196,7 +221,9 @@ void check_writable(const std::string& path, const char* what) {
 rangecast::detail::progress_callback progress_for(const std::string& name, bool quiet) {
   if (quiet || !isatty(STDERR_FILENO)) return {};
   return [name, last = -1](std::size_t done, std::size_t total) mutable {
-    const int percent = int(100 * double(done) / double(total));
+    // In double, which no count overflows; 100% at the end only (with at most
+    // 2^32 tiles, done < total stays below 99.99999998%), and never 0 / 0.
+    const int percent = done >= total ? 100 : int(100 * double(done) / double(total));
     if (percent == last) return;
     last = percent;
     std::fprintf(stderr, "\r  %-18s %3d%%%s", name.c_str(), percent,
@@ -205,24 +232,74 @@ rangecast::detail::progress_callback progress_for(const std::string& name, bool 
   };
 }
 
-/// The image, and the heatmap and depth image if asked for, of one frame.
+// The partial file being written, for the signal handler: its path in one
+// of two buffers, used in turn, so that the handler, on whichever thread
+// the signal lands, reads a path that the main thread is not rewriting.
+char partial_paths[2][PATH_MAX];
+std::atomic<int> partial_in_flight{-1}; // the buffer of the file being written, or -1
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads it");
+
+/// Removes the partial file in flight, then dies of the signal: its default
+/// action, restored on entry (SA_RESETHAND), so that the exit status says
+/// which signal it was. Async-signal-safe calls only.
+extern "C" void remove_partial_and_die(int sig) {
+  const int k = partial_in_flight.load();
+  if (k >= 0) unlink(partial_paths[k]);
+  raise(sig); // delivered now: SA_NODEFER leaves it unblocked in the handler
+}
+
+/// Ctrl-C, kill and a closed terminal remove the partial file in flight. A
+/// signal ignored on entry (nohup, a script's background job) stays ignored.
+void remove_partial_file_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = remove_partial_and_die;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND | SA_NODEFER;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler != SIG_IGN)
+      sigaction(sig, &action, nullptr);
+  }
+}
+
+/// write_image, with its partial file known to the signal handler.
+void write_file(oiio::ImageBuf& buf, const std::string& path, oiio::TypeDesc format) {
+  const std::string partial = partial_path(path).string();
+  if (partial.size() >= PATH_MAX)
+    throw std::runtime_error("cannot write '" + path + "': the path is too long");
+  static int next = 0; // the buffer not read last
+  const int k = next;
+  next = 1 - k;
+  std::memcpy(partial_paths[k], partial.c_str(), partial.size() + 1);
+  partial_in_flight.store(k); // before the file exists
+  struct written {
+    ~written() { partial_in_flight.store(-1); }
+  } after;
+  write_image(buf, path, format);
+}
+
+oiio::TypeDesc format_for(const std::string& path) {
+  return is_float_format(path) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8;
+}
+
+/// The image, and the heatmap, depth and levels images if asked for, of one
+/// frame: each made, written and dropped before the next (peak_bytes).
 void write_outputs(const frame& f, const settings& s) {
-  oiio::ImageBuf color = color_image(f, is_float_format(s.output));
-  write_image(color, s.output,
-              is_float_format(s.output) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+  {
+    oiio::ImageBuf color = color_image(f, is_float_format(s.output));
+    write_file(color, s.output, format_for(s.output));
+  }
   if (!s.heatmap.empty()) {
     oiio::ImageBuf cost = cost_image(f);
-    write_image(cost, s.heatmap,
-                is_float_format(s.heatmap) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+    write_file(cost, s.heatmap, format_for(s.heatmap));
   }
   if (!s.depth.empty()) {
     oiio::ImageBuf depth = depth_image(f);
-    write_image(depth, s.depth, oiio::TypeDesc::FLOAT);
+    write_file(depth, s.depth, oiio::TypeDesc::FLOAT);
   }
   if (!s.levels.empty()) {
     oiio::ImageBuf levels = levels_image(f);
-    write_image(levels, s.levels,
-                is_float_format(s.levels) ? oiio::TypeDesc::FLOAT : oiio::TypeDesc::UINT8);
+    write_file(levels, s.levels, format_for(s.levels));
   }
 }
 
@@ -245,9 +322,17 @@ std::string point_text(const glm::dvec3& p) {
   return text;
 }
 
+/// --dry-run's one line: what would have been rendered, and its peak_bytes.
+int report_dry_run(const settings& s, const std::string& what, double bytes) {
+  std::printf("%s at %dx%d: about %.1f MiB at the peak; nothing rendered (--dry-run)\n",
+              what.c_str(), s.render.width, s.render.height, bytes / double(1 << 20));
+  return 0;
+}
+
 /// --equation: the scene from --box, --eye, --target and --fov (or their
-/// defaults), one render, its files and summary.
-int run_equation(settings& s) {
+/// defaults), one render, its files and summary; with --dry-run, only the
+/// checks. bytes: its peak_bytes.
+int run_equation(settings& s, double bytes) {
   const expression h = [&] {
     try {
       return parse(s.equation);
@@ -273,6 +358,7 @@ int run_equation(settings& s) {
   if (!(glm::length(glm::cross(sight, view.view.up)) > 1e-9 * glm::length(sight)))
     throw usage_error("--eye straight above or below --target: the camera keeps z up, so look "
                       "from a little to the side");
+  if (s.dry_run) return report_dry_run(s, "--equation", bytes);
 
   render_options o = s.render;
   o.progress = progress_for("equation", s.quiet);
@@ -391,6 +477,9 @@ int run(int argc, char** argv) {
                          ->capture_default_str()
                          ->excludes(equation_option);
   app.add_flag("-q,--quiet", s.quiet, "No progress, no summary lines");
+  app.add_flag("--dry-run", s.dry_run,
+               "Check the inputs and print the memory the run would need at its peak, then exit "
+               "without rendering or writing anything");
 
   try {
     app.parse(argc, argv);
@@ -417,7 +506,6 @@ int run(int argc, char** argv) {
   s.render.narrowing = !no_narrowing;
   s.render.beams = !no_beams;
   std::tie(s.render.width, s.render.height) = parse_size(s.size);
-  check_memory(s.render.width, s.render.height);
   if (!(tolerance > 0 && tolerance < 1))
     throw usage_error("--tolerance must be in (0, 1), relative to the box diagonal, got " +
                       std::to_string(tolerance));
@@ -431,13 +519,12 @@ int run(int argc, char** argv) {
     throw usage_error(
         "--output, --depth, --heatmap and --levels name files for one surface; with --surface "
         "all use --out-dir");
-  if (all) {
-    if (!s.out_dir_given) fs::create_directories(s.out_dir);
-    if (!fs::is_directory(s.out_dir))
-      throw usage_error("--out-dir '" + s.out_dir + "' does not exist");
-    if (access(s.out_dir.c_str(), W_OK) != 0)
-      throw usage_error("--out-dir '" + s.out_dir + "' is not writable");
-  } else {
+  // Refused rather than honoured: a directory that applied to -o as well
+  // would move files the user named.
+  if (!all && s.out_dir_given)
+    throw usage_error("--out-dir is for --surface all; name the files of one surface with "
+                      "--output, --depth, --heatmap and --levels");
+  if (!all) {
     if (s.output.empty()) s.output = s.surface + ".png";
     check_writable(s.output, "--output");
     if (!s.depth.empty()) check_writable(s.depth, "--depth");
@@ -457,9 +544,29 @@ int run(int argc, char** argv) {
         if (same(files[a], files[b]))
           throw usage_error("--output, --depth, --heatmap and --levels must name different files");
   }
-  if (equation_option->count() > 0) return run_equation(s);
+  const double bytes = peak_bytes(s, all);
+  check_memory(s, all, bytes);
+  if (all) {
+    // The default directory is made for the run; a dry run only looks.
+    const bool made_later = s.dry_run && !s.out_dir_given && !fs::exists(s.out_dir);
+    if (!s.out_dir_given && !s.dry_run) fs::create_directories(s.out_dir);
+    if (!made_later && !fs::is_directory(s.out_dir))
+      throw usage_error("--out-dir '" + s.out_dir + "' does not exist");
+    if (!made_later && access(s.out_dir.c_str(), W_OK) != 0)
+      throw usage_error("--out-dir '" + s.out_dir + "' is not writable");
+  }
+  remove_partial_file_on_signals();
+  if (equation_option->count() > 0) return run_equation(s, bytes);
+  if (s.dry_run) return report_dry_run(s, all ? "--surface all" : "--surface " + s.surface, bytes);
 
-  std::vector<std::pair<std::string, oiio::ImageBuf>> tiles, cost_tiles, level_tiles;
+  const int tiles = int(names.size());
+  std::optional<contact_sheet> sheet, costs, levels;
+  if (all) {
+    sheet.emplace(s.render.width, s.render.height, tiles, sheet_columns);
+    costs.emplace(s.render.width, s.render.height, tiles, sheet_columns);
+    if (s.render.beams) levels.emplace(s.render.width, s.render.height, tiles, sheet_columns);
+  }
+  int k = 0;
   surfaces::for_each([&](auto surface) {
     const std::string name(surface.name);
     if (!all && name != s.surface) return;
@@ -471,16 +578,24 @@ int run(int argc, char** argv) {
       const auto path = [&](const char* suffix) {
         return (fs::path(s.out_dir) / (name + suffix)).string();
       };
-      oiio::ImageBuf color = color_image(f, false), cost = cost_image(f);
-      write_image(color, path(".png"), oiio::TypeDesc::UINT8);
-      write_image(cost, path("-cost.png"), oiio::TypeDesc::UINT8);
-      tiles.emplace_back(std::string(surface.title), color);
-      cost_tiles.emplace_back(std::string(surface.title), cost);
-      if (o.beams) {
-        oiio::ImageBuf levels = levels_image(f);
-        write_image(levels, path("-levels.png"), oiio::TypeDesc::UINT8);
-        level_tiles.emplace_back(std::string(surface.title), levels);
+      const std::string title(surface.title);
+      // One image at a time, each into its contact sheet once written (peak_bytes).
+      {
+        oiio::ImageBuf color = color_image(f, false);
+        write_file(color, path(".png"), oiio::TypeDesc::UINT8);
+        sheet->place(k, title, color);
       }
+      {
+        oiio::ImageBuf cost = cost_image(f);
+        write_file(cost, path("-cost.png"), oiio::TypeDesc::UINT8);
+        costs->place(k, title, cost);
+      }
+      if (levels) {
+        oiio::ImageBuf picture = levels_image(f);
+        write_file(picture, path("-levels.png"), oiio::TypeDesc::UINT8);
+        levels->place(k, title, picture);
+      }
+      ++k;
     } else {
       write_outputs(f, s);
     }
@@ -488,18 +603,15 @@ int run(int argc, char** argv) {
   });
 
   if (all) {
-    oiio::ImageBuf sheet = contact_sheet(tiles, 3), costs = contact_sheet(cost_tiles, 3);
-    write_image(sheet, (fs::path(s.out_dir) / "contact-sheet.png").string(), oiio::TypeDesc::UINT8);
-    write_image(costs, (fs::path(s.out_dir) / "contact-sheet-cost.png").string(),
-                oiio::TypeDesc::UINT8);
-    if (!level_tiles.empty()) {
-      oiio::ImageBuf levels = contact_sheet(level_tiles, 3);
-      write_image(levels, (fs::path(s.out_dir) / "contact-sheet-levels.png").string(),
-                  oiio::TypeDesc::UINT8);
-    }
+    write_file(sheet->image(), (fs::path(s.out_dir) / "contact-sheet.png").string(),
+               oiio::TypeDesc::UINT8);
+    write_file(costs->image(), (fs::path(s.out_dir) / "contact-sheet-cost.png").string(),
+               oiio::TypeDesc::UINT8);
+    if (levels)
+      write_file(levels->image(), (fs::path(s.out_dir) / "contact-sheet-levels.png").string(),
+                 oiio::TypeDesc::UINT8);
     if (!s.quiet)
-      std::printf("wrote %zu images, heatmaps and contact sheets to %s/\n", tiles.size(),
-                  s.out_dir.c_str());
+      std::printf("wrote %d images, heatmaps and contact sheets to %s/\n", k, s.out_dir.c_str());
   }
   return 0;
 }

@@ -144,7 +144,7 @@ if(TARGET rangecast-render)
   add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:rangecast-render>
     -DOIIOTOOL=${RANGECAST_OIIOTOOL} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
-  set_tests_properties(cli PROPERTIES COST 17)
+  set_tests_properties(cli PROPERTIES COST 28)
 endif()
 
 if(RANGECAST_TEST_SCOPE STREQUAL "numbers")

@@ -5,7 +5,10 @@
 # list of numbers), nothing on stdout, no file written. A good run: exit 0,
 # readable images of the right size, no ".partial" files left. --equation
 # with its box and camera, defaulted and given. --list: nine lines with
-# equations, each of which --equation renders. --help: exit 0.
+# equations, each of which --equation renders. --help: exit 0. --dry-run:
+# its estimate of the peak memory, checked against the peak resident size
+# of real runs in every mode. SIGINT and SIGTERM in a write: no partial file,
+# death by the signal. The progress line on a terminal.
 cmake_minimum_required(VERSION 3.20)
 
 foreach(var RENDER WORK)
@@ -123,6 +126,12 @@ expect_usage_error("depth is a directory" "--depth 'existing\\.png' is a directo
 expect_usage_error("per-surface files with all" "--output.*--surface all" -s all --size 8 -o x.png)
 expect_usage_error("unknown option" "--frobnicate" ${one} --frobnicate)
 expect_usage_error("two outputs, one file" "must name different files" ${one} -o a.png --heatmap ./a.png)
+expect_usage_error("out-dir with one surface" "--out-dir is for --surface all.*--output" ${one}
+  --out-dir existing)
+expect_usage_error("dry run, bad equation" "--equation: unbalanced '\\(' at column 4$"
+  --equation "sin(x" --size 8 --dry-run)
+expect_usage_error("dry run, size beyond memory" "--size 500000x500000 needs about .* GiB"
+  -s sphere --size 500000x500000 --dry-run)
 
 # --equation, and the box and camera that go with it. A bad one would render
 # equation.png if it were taken.
@@ -329,6 +338,222 @@ if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/g.exr"
   fail("equation raa run: exit ${rc}, stdout [${out}], stderr [${err}]")
 else()
   message(STATUS "ok   equation raa run: a given box, an EXR")
+endif()
+
+# ---- --dry-run and the memory estimate ----
+
+# dry_run(<out var> <arguments>...): the MiB --dry-run estimates; exit 0, one
+# line on stdout, nothing on stderr, nothing written (not even out/), in a
+# fresh WORK holding an empty directory "all".
+function(dry_run out)
+  fresh_work()
+  file(MAKE_DIRECTORY "${WORK}/all")
+  execute_process(COMMAND "${RENDER}" --dry-run ${ARGN} WORKING_DIRECTORY "${WORK}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+  files_in_work(left all)
+  if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR left OR NOT text MATCHES
+      "^[^\n]* at [0-9]+x[0-9]+: about ([0-9.]+) MiB at the peak; nothing rendered \\(--dry-run\\)\n$")
+    fail("--dry-run ${ARGN}: exit ${rc}, stdout [${text}], stderr [${err}], files [${left}]")
+    set(${out} 0 PARENT_SCOPE)
+    return()
+  endif()
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  string(STRIP "${text}" text)
+  set(dry_run_text "${text}" PARENT_SCOPE)
+endfunction()
+
+dry_run(mib)
+if(NOT dry_run_text MATCHES "^--surface all at 512x512: ")
+  fail("--dry-run: [${dry_run_text}] does not name --surface all at 512x512")
+endif()
+dry_run(mib -s torus --size 64x32 -o t.exr)
+if(NOT dry_run_text MATCHES "^--surface torus at 64x32: ")
+  fail("--dry-run -s torus: [${dry_run_text}]")
+endif()
+dry_run(mib --equation "x^2 + y^2 + z^2 - 1" --size 16)
+if(NOT dry_run_text MATCHES "^--equation at 16x16: ")
+  fail("--dry-run --equation: [${dry_run_text}]")
+endif()
+
+# A size one surface fits in this machine's memory at and --surface all,
+# with its contact sheets, does not: 8e-3 bytes of memory in pixels, 2000
+# rows (one surface with its image alone needs about 54 bytes a pixel, all
+# about 170).
+file(STRINGS /proc/meminfo memtotal REGEX "^MemTotal:")
+if(memtotal MATCHES "([0-9]+) kB")
+  math(EXPR columns "${CMAKE_MATCH_1} * 1024 / 125 / 2000")
+  if(columns GREATER 1048576)
+    set(columns 1048576)
+  endif()
+  dry_run(mib -s sphere --size ${columns}x2000)
+  expect_usage_error("all beyond memory, one surface not"
+    "--size ${columns}x2000 needs about .* GiB for the frame and its images and the contact sheets"
+    --size ${columns}x2000)
+else()
+  message(STATUS "skip memory of all against one surface: no /proc/meminfo")
+endif()
+
+# The estimate against the peak resident size (/usr/bin/time -v) at two
+# sizes: what the estimate adds from the smaller to the larger must cover
+# what the peak adds (the estimate is not too small) and be less than twice
+# it (not uselessly large). The smaller size is big enough that its images
+# outweigh what the process frees after starting up (about 8 MiB, reused
+# by small images, which would hide part of their growth).
+set(time_tool /usr/bin/time)
+function(peak_rss out)
+  execute_process(COMMAND ${time_tool} -v "${RENDER}" -q ${ARGN} WORKING_DIRECTORY "${WORK}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT err MATCHES "Maximum resident set size \\(kbytes\\): ([0-9]+)")
+    fail("${ARGN} under time -v: exit ${rc}, stderr [${err}]")
+    set(${out} 0 PARENT_SCOPE)
+    return()
+  endif()
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()
+
+# expect_estimate(<label> <small size> <large size> <arguments>...)
+function(expect_estimate label small large)
+  get_property(failed_before GLOBAL PROPERTY cli_failures)
+  foreach(size small large)
+    dry_run(estimate_${size} --size ${${size}} ${ARGN})
+    fresh_work()
+    file(MAKE_DIRECTORY "${WORK}/all")
+    peak_rss(kib_${size} --size ${${size}} ${ARGN})
+  endforeach()
+  # In KiB, as time reports: the estimate's 0.1 MiB steps are 102.4 KiB.
+  math(EXPR measured "${kib_large} - ${kib_small}")
+  string(REPLACE "." "" tenths_small "${estimate_small}")
+  string(REPLACE "." "" tenths_large "${estimate_large}")
+  math(EXPR estimated "(${tenths_large} - ${tenths_small}) * 1024 / 10")
+  math(EXPR twice "2 * ${measured}")
+  if(measured LESS_EQUAL 4096)
+    fail("memory ${label}: the peak grew by ${measured} KiB only from ${small} to ${large}")
+  elseif(estimated LESS measured)
+    fail("memory ${label}: from ${small} to ${large} the peak grew by ${measured} KiB, the \
+estimate (${estimate_small} to ${estimate_large} MiB) by ${estimated} KiB only")
+  elseif(estimated GREATER twice)
+    fail("memory ${label}: from ${small} to ${large} the peak grew by ${measured} KiB, the \
+estimate (${estimate_small} to ${estimate_large} MiB) by ${estimated} KiB, over twice that")
+  endif()
+  get_property(failed_after GLOBAL PROPERTY cli_failures)
+  if("${failed_before}" STREQUAL "${failed_after}")
+    message(STATUS "ok   memory ${label}: from ${small} to ${large} the peak grew by \
+${measured} KiB, the estimate by ${estimated} KiB")
+  endif()
+  set(kib_large ${kib_large} PARENT_SCOPE)
+endfunction()
+
+if(EXISTS ${time_tool})
+  expect_estimate("one surface, 8-bit" 512 1024 -s sphere -o x.png)
+  expect_estimate("one surface, every output, float" 512 1024 -s torus -o x.exr --heatmap h.exr
+    --depth d.exr --levels l.exr)
+  expect_estimate("--equation, heatmap" 512 1024 --equation "x^2 + y^2 + z^2 - 1" -o e.png
+    --heatmap h.png)
+  # --surface all: nine renders and 30 files, so at smaller sizes.
+  expect_estimate("--surface all" 256 512 --out-dir all)
+  # What that run wrote: every image and sheet, nothing partial.
+  file(GLOB_RECURSE written RELATIVE "${WORK}/all" "${WORK}/all/*")
+  list(LENGTH written count)
+  file(GLOB partial "${WORK}/all/.*")
+  if(NOT count EQUAL 30 OR partial)
+    fail("--surface all: ${count} files in --out-dir, expected 27 images and 3 contact sheets \
+(hidden: ${partial})")
+  endif()
+  foreach(name IN LISTS names)
+    foreach(suffix .png -cost.png -levels.png)
+      if(NOT EXISTS "${WORK}/all/${name}${suffix}")
+        fail("--surface all: ${name}${suffix} not written")
+      endif()
+    endforeach()
+  endforeach()
+  if(OIIOTOOL)
+    # Three tiles of 512 a row, and three rows of 512 and a 51-pixel label.
+    foreach(sheet contact-sheet contact-sheet-cost contact-sheet-levels)
+      execute_process(COMMAND "${OIIOTOOL}" --info "all/${sheet}.png" WORKING_DIRECTORY "${WORK}"
+        RESULT_VARIABLE info_rc OUTPUT_VARIABLE info ERROR_VARIABLE info_err)
+      if(NOT info_rc EQUAL 0 OR NOT info MATCHES "1536 x +1689, 3 channel, uint8 png")
+        fail("--surface all: ${sheet}.png reads as [${info}${info_err}]")
+      endif()
+    endforeach()
+  endif()
+else()
+  message(STATUS "skip memory estimates: no ${time_tool}")
+endif()
+
+# ---- signals: no partial file left ----
+
+# A signal while an image is written removes its partial file, and the run
+# dies of that signal. To be inside the write for sure, the test makes the
+# partial file itself, as a named pipe held open at both ends: the renderer
+# opens it and writes into it (OpenImageIO truncates, then writes in order),
+# and stops when the pipe is full, an uncompressed image being larger than
+# its 64 KiB. The signal is sent once the image's first byte is read. Job
+# control (set -m): a script's background job would ignore SIGINT.
+find_program(BASH bash)
+find_program(MKFIFO mkfifo)
+if(BASH AND MKFIFO)
+  foreach(signal INT TERM)
+    fresh_work()
+    file(WRITE "${WORK}/interrupt.sh" [[
+set -m
+mkfifo .big.partial.ppm || exit 3
+exec 3<>.big.partial.ppm
+"$1" -q -s sphere --size 512x256 -o big.ppm &
+pid=$!
+read -r -t 60 -N 1 -u 3 first || { echo "nothing written into the partial file"; exit 4; }
+kill -"$2" $pid
+wait $pid
+echo "status $?"
+]])
+    execute_process(COMMAND "${BASH}" interrupt.sh "${RENDER}" ${signal}
+      WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(signal STREQUAL "INT")
+      set(expected 130) # 128 + the signal, as a shell reports a death by it
+    else()
+      set(expected 143)
+    endif()
+    files_in_work(left interrupt.sh)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "status ${expected}\n$" OR left)
+      fail("SIG${signal} in the write: script exit ${rc}, stdout [${out}], stderr [${err}], \
+left [${left}] (expected the status ${expected} and no file)")
+    else()
+      message(STATUS "ok   SIG${signal} in the write: status ${expected}, no partial file")
+    endif()
+  endforeach()
+else()
+  message(STATUS "skip signals: no bash or mkfifo")
+endif()
+
+# ---- the progress line, on a terminal ----
+
+# One thread, so the calling thread reports each of the 16 x 8 tiles: the
+# percentages rise, each once, to 100 and then the line is cleared.
+find_program(SCRIPT script)
+if(SCRIPT)
+  fresh_work()
+  execute_process(COMMAND "${SCRIPT}" -qec "'${RENDER}' -s sphere --size 256x128 -j 1 -o p.png"
+    /dev/null WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(ASCII 27 esc)
+  string(REGEX MATCHALL "\r  sphere +[0-9]+%" lines "${out}")
+  set(previous -1)
+  set(rising ON)
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE ".* ([0-9]+)%" "\\1" percent "${line}")
+    if(NOT percent GREATER previous OR percent GREATER 100)
+      set(rising OFF)
+    endif()
+    set(previous ${percent})
+  endforeach()
+  list(LENGTH lines count)
+  if(NOT rc EQUAL 0 OR NOT rising OR count LESS 50 OR NOT previous EQUAL 100
+      OR NOT out MATCHES "\r  sphere +100%\r${esc}\\[Ksphere +raa ")
+    fail("progress: exit ${rc}, ${count} lines, rising ${rising}, last ${previous}%, \
+output [${out}${err}]")
+  else()
+    message(STATUS "ok   progress: ${count} lines, rising to 100%, then cleared")
+  endif()
+else()
+  message(STATUS "skip progress: no script")
 endif()
 
 # ---- --list and --help ----
