@@ -40,11 +40,13 @@ set(rangecast_test_files
   expression_fuzz_test       3
   expression_eval_test       1
   expression_render_test     1
+  tape_test                  2
   raycast_test               4
   raycast_catalog_test       6
   raycast_beam_test          6
   raycast_beam_random_test   4
   raycast_beam_views_test    3
+  raycast_shrink_test        4
   stability_rays_test        1
   stability_domain_test      1
   stability_degenerate_test  1
@@ -114,7 +116,7 @@ endif()
 # report shows; the beam tests judge frames by bench/agreement.hpp, as
 # bench/speed does.
 set(rangecast_bench_sharing_sources ${rangecast_test_sources})
-list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_)")
+list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_|raycast_shrink_)")
 if(rangecast_bench_sharing_sources)
   set_source_files_properties(${rangecast_bench_sharing_sources} PROPERTIES
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)

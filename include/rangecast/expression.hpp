@@ -33,9 +33,10 @@
 // Anything else throws parse_error, a std::invalid_argument whose message
 // names the problem and its 1-based column, counted in bytes.
 //
-// The tape: SSA instructions (operation, operands, constant), run by one loop
-// over a slot array of the number type, so one piece of code serves double,
-// interval, affine and dual. Built while parsing:
+// The tape (tape.hpp, which also shrinks it per region): SSA instructions
+// (operation, operands, constant), run by one loop over a slot array of the
+// number type, so one piece of code serves double, interval, affine and
+// dual. Built while parsing:
 // - constants are doubles: a literal is the nearest double to its text, and
 //   an operation on constants only is computed once, in double, as a
 //   compiler folds 2.0 / 3.0; nothing is reassociated (x - 1 - 0.25 stays
@@ -47,8 +48,8 @@
 // So the tape computes exactly what the equation written as a C++ lambda with
 // double literals computes, with each subexpression it repeats held in a
 // local variable, evaluated in the order the equation is read.
-// Evaluation allocates nothing while the slots fit in 8 KiB (Table 1 needs at
-// most 8; a slot is one number); it is const, and safe on many threads.
+// Evaluation allocates nothing while the slots fit in 8 KiB; it is const,
+// and safe on many threads.
 #pragma once
 
 #include <array>
@@ -70,6 +71,7 @@
 #include <vector>
 
 #include "scalar.hpp"
+#include "tape.hpp"
 
 namespace rangecast {
 
@@ -87,131 +89,6 @@ private:
 
 namespace detail {
 
-/// The scalar of a number type: the innermost value_type (dual<interval<float>>
-/// has float), or the type itself for double and float.
-template <class X>
-struct tape_scalar {
-  using type = X;
-};
-template <class X>
-requires requires { typename X::value_type; }
-struct tape_scalar<X> {
-  using type = typename tape_scalar<typename X::value_type>::type;
-};
-template <class X>
-using tape_scalar_t = typename tape_scalar<X>::type;
-
-} // namespace detail
-
-/// A number type a tape runs on: the shared API, and constants made from its
-/// scalar. double, float, interval, affine and dual of those all are.
-template <class X>
-concept tape_number = std::copyable<X> &&
-    requires(const X& a, const X& b, detail::tape_scalar_t<X> c, int n) {
-  X(c);
-  { a + b } -> std::convertible_to<X>;
-  { a - b } -> std::convertible_to<X>;
-  { (a * b) } -> std::convertible_to<X>;
-  { a / b } -> std::convertible_to<X>;
-  { a + c } -> std::convertible_to<X>;
-  { a - c } -> std::convertible_to<X>;
-  { c - a } -> std::convertible_to<X>;
-  { (c * a) } -> std::convertible_to<X>;
-  { a / c } -> std::convertible_to<X>;
-  { c / a } -> std::convertible_to<X>;
-  { -a } -> std::convertible_to<X>;
-  { sqr(a) } -> std::convertible_to<X>;
-  { pow(a, n) } -> std::convertible_to<X>;
-  { sqrt(a) } -> std::convertible_to<X>;
-  { exp(a) } -> std::convertible_to<X>;
-  { log(a) } -> std::convertible_to<X>;
-  { sin(a) } -> std::convertible_to<X>;
-  { cos(a) } -> std::convertible_to<X>;
-  { abs(a) } -> std::convertible_to<X>;
-  { min(a, b) } -> std::convertible_to<X>;
-  { max(a, b) } -> std::convertible_to<X>;
-};
-
-namespace detail {
-
-/// The operations of a tape. a and b are operands, c a constant, n an integer.
-enum class tape_op : std::uint8_t {
-  variable, ///< x, y or z (n = 0, 1, 2): an input, never executed
-  constant, ///< c as a number (min and max take their constants so)
-  add,      ///< a + b
-  sub,      ///< a - b
-  mul,      ///< a * b
-  div,      ///< a / b
-  add_c,    ///< a + c
-  sub_c,    ///< a - c
-  rsub_c,   ///< c - a
-  mul_c,    ///< c * a
-  div_c,    ///< a / c
-  rdiv_c,   ///< c / a
-  neg,      ///< -a
-  sqr,      ///< a^2
-  pow,      ///< a^n
-  sqrt,
-  exp,
-  log,
-  sin,
-  cos,
-  abs,
-  min, ///< min(a, b)
-  max, ///< max(a, b)
-};
-
-/// One SSA value: an operation on earlier values (by index).
-struct tape_node {
-  tape_op op;
-  std::uint32_t a = 0, b = 0;
-  int n = 0;
-  double c = 0;
-};
-
-/// One step of the compiled tape: operands and result are slots.
-struct tape_instruction {
-  tape_op op;
-  std::uint32_t out, a, b;
-  int n;
-  double c;
-};
-
-/// A tape's slots for one evaluation: on the stack while they fit in 8 KiB,
-/// else on the heap. Only the slots the tape uses are constructed. (Not
-/// std::uninitialized_default_construct_n: <memory> brings <ostream>.)
-template <class X>
-class tape_slots {
-public:
-  static constexpr std::size_t inline_capacity = 8192 / sizeof(X);
-
-  explicit tape_slots(std::size_t n) : n_(n) {
-    if (n <= inline_capacity) {
-      for (std::size_t k = 0; k < n; ++k)
-        ::new (static_cast<void*>(buffer_.data() + k * sizeof(X))) X;
-      data_ = std::launder(reinterpret_cast<X*>(buffer_.data()));
-    } else {
-      heap_.resize(n);
-      data_ = heap_.data();
-    }
-  }
-  ~tape_slots() {
-    if (heap_.empty())
-      for (std::size_t k = 0; k < n_; ++k)
-        data_[k].~X();
-  }
-  tape_slots(const tape_slots&) = delete;
-  tape_slots& operator=(const tape_slots&) = delete;
-
-  X& operator[](std::uint32_t i) noexcept { return data_[i]; }
-
-private:
-  alignas(X) std::array<unsigned char, inline_capacity * sizeof(X)> buffer_;
-  std::vector<X> heap_;
-  std::size_t n_;
-  X* data_;
-};
-
 class equation_parser;
 
 } // namespace detail
@@ -224,93 +101,15 @@ public:
   /// h(x, y, z), computed in X.
   template <tape_number X>
   X operator()(const X& x, const X& y, const X& z) const {
-    using detail::tape_op;
-    using S = detail::tape_scalar_t<X>;
-    detail::tape_slots<X> s(slot_count_);
-    s[0] = x;
-    s[1] = y;
-    s[2] = z;
-    for (const detail::tape_instruction& i : code_) {
-      X& out = s[i.out]; // never an operand's slot
-      const X& a = s[i.a];
-      switch (i.op) {
-      case tape_op::variable:
-        break;
-      case tape_op::constant:
-        out = X(S(i.c));
-        break;
-      case tape_op::add:
-        out = a + s[i.b];
-        break;
-      case tape_op::sub:
-        out = a - s[i.b];
-        break;
-      case tape_op::mul:
-        out = a * s[i.b];
-        break;
-      case tape_op::div:
-        out = a / s[i.b];
-        break;
-      case tape_op::add_c:
-        out = a + S(i.c);
-        break;
-      case tape_op::sub_c:
-        out = a - S(i.c);
-        break;
-      case tape_op::rsub_c:
-        out = S(i.c) - a;
-        break;
-      case tape_op::mul_c:
-        out = S(i.c) * a;
-        break;
-      case tape_op::div_c:
-        out = a / S(i.c);
-        break;
-      case tape_op::rdiv_c:
-        out = S(i.c) / a;
-        break;
-      case tape_op::neg:
-        out = -a;
-        break;
-      case tape_op::sqr:
-        out = sqr(a);
-        break;
-      case tape_op::pow:
-        out = pow(a, i.n);
-        break;
-      case tape_op::sqrt:
-        out = sqrt(a);
-        break;
-      case tape_op::exp:
-        out = exp(a);
-        break;
-      case tape_op::log:
-        out = log(a);
-        break;
-      case tape_op::sin:
-        out = sin(a);
-        break;
-      case tape_op::cos:
-        out = cos(a);
-        break;
-      case tape_op::abs:
-        out = abs(a);
-        break;
-      case tape_op::min:
-        out = min(a, s[i.b]);
-        break;
-      case tape_op::max:
-        out = max(a, s[i.b]);
-        break;
-      }
-    }
-    return s[result_slot_];
+    return tape_(x, y, z);
   }
 
   /// The instructions one evaluation runs (after folding and sharing).
-  std::size_t operations() const noexcept { return code_.size(); }
+  std::size_t operations() const noexcept { return tape_.operations(); }
   /// The numbers one evaluation holds at once, the inputs included.
-  std::size_t slots() const noexcept { return slot_count_; }
+  std::size_t slots() const noexcept { return tape_.slots(); }
+  /// The compiled tape: what the renderer shrinks per region.
+  const rangecast::tape& as_tape() const noexcept { return tape_; }
 
   /// An equation parse() turns into this same tape: the operations as
   /// written, each shared one spelled out again, with explicit '*', folded
@@ -324,9 +123,7 @@ private:
 
   std::vector<detail::tape_node> nodes_; // SSA: x, y, z, then each value once
   std::uint32_t root_;
-  std::vector<detail::tape_instruction> code_;
-  std::uint32_t slot_count_ = 3;
-  std::uint32_t result_slot_ = 0;
+  rangecast::tape tape_;
 };
 
 /// Parses an equation in x, y and z (grammar above). Throws parse_error (a
@@ -848,52 +645,10 @@ private:
   std::unordered_map<key, std::uint32_t, key_hash> shared_;
 };
 
-/// Whether an operation reads b.
-inline bool is_binary(tape_op op) {
-  return op == tape_op::add || op == tape_op::sub || op == tape_op::mul || op == tape_op::div ||
-         op == tape_op::min || op == tape_op::max;
-}
-
 } // namespace detail
 
-/// Compiles the SSA nodes to slots: each value gets a slot from the free
-/// ones, and gives it back after its last use, so the tape needs as many
-/// slots as values are alive at once. A result never shares a slot with its
-/// operands.
 inline expression::expression(std::vector<detail::tape_node> nodes, std::uint32_t root)
-    : nodes_(std::move(nodes)), root_(root) {
-  using detail::tape_op;
-  const std::uint32_t n = std::uint32_t(nodes_.size());
-  constexpr std::uint32_t never = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> last_use(n, 0), slot(n, 0);
-  for (std::uint32_t i = 3; i < n; ++i) {
-    last_use[nodes_[i].a] = i;
-    if (detail::is_binary(nodes_[i].op)) last_use[nodes_[i].b] = i;
-  }
-  last_use[root_] = never;
-  std::vector<std::uint32_t> free;
-  for (std::uint32_t v = 0; v < 3; ++v) {
-    slot[v] = v;
-    if (last_use[v] == 0) free.push_back(v); // an unused input
-  }
-  code_.reserve(n - 3);
-  for (std::uint32_t i = 3; i < n; ++i) {
-    const detail::tape_node& node = nodes_[i];
-    if (free.empty()) {
-      slot[i] = slot_count_++;
-    } else {
-      slot[i] = free.back();
-      free.pop_back();
-    }
-    const bool binary = detail::is_binary(node.op);
-    const bool reads = node.op != tape_op::constant;
-    code_.push_back(
-        {node.op, slot[i], reads ? slot[node.a] : 0, binary ? slot[node.b] : 0, node.n, node.c});
-    if (reads && last_use[node.a] == i) free.push_back(slot[node.a]);
-    if (binary && node.b != node.a && last_use[node.b] == i) free.push_back(slot[node.b]);
-  }
-  result_slot_ = slot[root_];
-}
+    : nodes_(std::move(nodes)), root_(root), tape_(nodes_, root_) {}
 
 inline expression parse(std::string_view equation) {
   return detail::equation_parser(equation).parse();

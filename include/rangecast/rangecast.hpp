@@ -6,7 +6,7 @@
 //   interval.hpp affine.hpp            number types (scalar.hpp: the same API on double)
 //   reduced_affine.hpp dual.hpp        reduced AA (few fixed symbols); value and derivatives
 //   roots.hpp                          first_root, all_roots
-//   expression.hpp                     parse(): an equation as text, as a callable
+//   expression.hpp tape.hpp            parse(): an equation as text, as a callable; its tape
 //   scene.hpp raycast.hpp              box, camera, light; render()
 //   surfaces.hpp                       the paper's Table 1
 //   io.hpp                             operator<< for the number types
@@ -24,3 +24,4 @@
 #include "scalar.hpp"
 #include "scene.hpp"
 #include "surfaces.hpp"
+#include "tape.hpp"

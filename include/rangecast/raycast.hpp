@@ -45,6 +45,7 @@
 #include "reduced_affine.hpp"
 #include "roots.hpp"
 #include "scene.hpp"
+#include "tape.hpp"
 
 namespace rangecast {
 
@@ -125,6 +126,11 @@ struct render_options {
   /// casts every ray from its box entry, as the paper does. Views within
   /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
   bool beams = true;
+  /// With beams, a surface with a tape (a parsed expression) is run per
+  /// tile on its tape shrunk to the tile: each min and max decided there
+  /// replaced by its winner (tape.hpp). The same roots; false runs the
+  /// whole tape everywhere, for comparison.
+  bool shrink_tapes = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
   /// then: rows or tiles, 64-bit (a large image has more than 2^31 tiles).
@@ -231,6 +237,48 @@ struct along_ray {
   template <class V>
   auto operator()(const V& t) const {
     return h(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
+  }
+};
+
+/// For a tape: the same, and a piecewise_function of the root search where
+/// h has buffers for it (h.pieces): each piece the search splits off runs
+/// the tape shrunk to the piece it was split from.
+template <>
+struct along_ray<tape_ref> {
+  const tape_ref& h;
+  glm::dvec3 origin, dir;
+  // The version of the tape selected, by its level (root_search): state of
+  // one search, as along_ray is.
+  mutable const tape* current = nullptr;
+  mutable std::uint32_t level = 0;
+  mutable bool recorded = false;
+
+  template <class V>
+  auto operator()(const V& t) const {
+    const tape& code = current ? *current : *h.code;
+    return code(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
+  }
+  void select(std::uint32_t k) const {
+    level = k;
+    current = k == 0 ? h.code : &h.pieces->tapes[k];
+    recorded = false;
+  }
+  template <class V>
+  V recording(const V& t) const {
+    const tape& code = current ? *current : *h.code;
+    if (!h.pieces || code.choices() == 0) return (*this)(t);
+    recorded = true;
+    return code(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z, h.pieces->record);
+  }
+  std::uint32_t shrunk_level() const {
+    if (!recorded || h.pieces->record.decided == 0) return level;
+    recorded = false;
+    std::vector<tape>& tapes = h.pieces->tapes;
+    if (tapes.size() <= level + 1) tapes.resize(level + 2); // may move them: current is found anew
+    const tape& from = level == 0 ? *h.code : tapes[level];
+    from.shrink(h.pieces->record, tapes[level + 1], h.pieces->scratch);
+    current = &from;
+    return level + 1;
   }
 };
 
@@ -391,21 +439,24 @@ namespace detail {
 /// The search runs on [t0, t_mid] first, then on [t_mid, t1] if that held
 /// no root: the same first root, but a short first piece lets narrowing
 /// converge at once where the tile pass left the front near the surface.
+/// `first` is h on the first piece (h itself, or its tape shrunk there).
 template <class X, class H>
-void cast_pixel(const H& h, const scene& s, const root_options& ro, frame& out, std::size_t k,
-                const glm::dvec3& dir, double t0, double t_mid, double t1, double shared,
-                root_stats& stats) {
+void cast_pixel(const H& first, const H& h, const scene& s, const root_options& ro, frame& out,
+                std::size_t k, const glm::dvec3& dir, double t0, double t_mid, double t1,
+                double shared, root_stats& stats) {
   if (!(t0 <= t1)) {
     out.cost[k] = float(shared);
     return;
   }
-  auto result = cast_ray<X>(h, s.view.eye, dir, t0, t_mid, ro);
+  auto result = cast_ray<X>(first, s.view.eye, dir, t0, t_mid, ro);
+  const H* found_by = &first;
   if (!result.root && t_mid < t1) {
-    const root_stats first = result.stats;
+    const root_stats first_stats = result.stats;
     root_options rest = ro;
-    rest.max_evaluations -= std::min(rest.max_evaluations, first.inclusion_evaluations());
+    rest.max_evaluations -= std::min(rest.max_evaluations, first_stats.inclusion_evaluations());
     result = cast_ray<X>(h, s.view.eye, dir, t_mid, t1, rest);
-    result.stats += first;
+    result.stats += first_stats;
+    found_by = &h;
   }
   stats += result.stats;
   out.cost[k] = float(shared + double(result.stats.inclusion_evaluations()));
@@ -414,7 +465,7 @@ void cast_pixel(const H& h, const scene& s, const root_options& ro, frame& out, 
   out.status[k] = pixel_status(1 + int(result.root->status));
   out.depth[k] = t;
   const glm::dvec3 p = s.view.eye + t * dir;
-  const auto normal = surface_normal(h, p);
+  const auto normal = surface_normal(*found_by, p);
   out.singular[k] = !normal;
   out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
 }
@@ -456,97 +507,156 @@ inline bool beams_serve(const image_plane& plane) noexcept {
   return u <= beam_max_plane_coordinate && v <= beam_max_plane_coordinate;
 }
 
+/// What the casting steps below share: the scene, the options, the frame
+/// being filled, the search's settings and the image plane.
+struct frame_job {
+  const scene& s;
+  const render_options& o;
+  frame& out;
+  root_options ro;
+  double far;
+  image_plane plane;
+};
+
+/// h, and for a tape h with `pieces` for its root searches to shrink it in.
+template <class H>
+const H& with_pieces(const H& h, tape_pieces*) {
+  return h;
+}
+inline tape_ref with_pieces(const tape_ref& h, tape_pieces* pieces) { return {h.code, pieces}; }
+
+/// Without beams: rows go to whichever thread is free, each worker keeping
+/// its own counts; every ray is searched from its box entry.
+template <class X, class H>
+void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool shrink) {
+  const render_options& o = job.o;
+  const unsigned workers = worker_count(std::size_t(o.height), o.threads);
+  stats.resize(workers);
+  std::vector<tape_pieces> pieces(shrink ? workers : 0);
+  parallel_for(
+      std::size_t(o.height), o.threads,
+      [&](std::size_t row, unsigned worker) {
+        const H surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        const int j = int(row);
+        for (int i = 0; i < o.width; ++i) {
+          const glm::dvec3 dir = job.plane.direction(i, j);
+          double t0, t1;
+          if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
+          cast_pixel<X>(surface, surface, job.s, job.ro, job.out,
+                        std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir, t0, t1, t1,
+                        0.0, stats[worker]);
+        }
+      },
+      o.progress);
+}
+
+/// The rays of the pixels of tile t, for the tile pass: directions, search
+/// domains, and their depths along F.
+inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
+                         const double* vs, std::vector<beam_ray>& rays) {
+  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  for (int j = t.j0; j < t.j1; ++j)
+    for (int i = t.i0; i < t.i1; ++i) {
+      beam_ray& r = rays[std::size_t(j - t.j0) * std::size_t(t.width()) + std::size_t(i - t.i0)];
+      r.dir = job.plane.direction(us[i], vs[j]);
+      if (!ray_domain_of(job.s, job.o, job.far, r.dir, r.t0, r.t1)) continue;
+      // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
+      const glm::dvec3 p = r.dir * job.plane.forward;
+      const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
+                                            (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+      r.forward = interval<double>(q - e, q + e);
+      // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above
+      // its enclosure's width wherever beams serve (beams_serve): one
+      // product per end.
+      r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
+      r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
+    }
+}
+
+/// With beams: tiles go to whichever thread is free; the tile pass, then
+/// each pixel's own search from its front, with the surface the pass hands
+/// over (h, or h's tape shrunk to the pixel's tile). Tiles are fixed by the
+/// image size, so the frame is the same for any thread count.
+template <class X, class H>
+void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool shrink) {
+  const render_options& o = job.o;
+  const beam_settings settings;
+  // 64-bit: at the largest sides, 2^16 x 2^16 tiles of 16 x 16.
+  const std::size_t tiles_x = std::size_t((o.width + settings.top - 1) / settings.top),
+                    tiles_y = std::size_t((o.height + settings.top - 1) / settings.top);
+  std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
+  for (int i = 0; i < o.width; ++i)
+    us[std::size_t(i)] = job.plane.u(i);
+  for (int j = 0; j < o.height; ++j)
+    vs[std::size_t(j)] = job.plane.v(j);
+  const box cut = clip_box(job.s, job.far);
+  const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
+  stats.resize(workers);
+  std::vector<std::size_t> tile_evaluations(workers);
+  std::vector<std::vector<beam_ray>> buffers(workers);
+  std::vector<tape_leaf> leaves(shrink ? workers : 0);
+  std::vector<tape_pieces> pieces(shrink ? workers : 0);
+  using B = beam_number_t<X>;
+  parallel_for(
+      tiles_x * tiles_y, o.threads,
+      [&](std::size_t item, unsigned worker) {
+        const int i0 = int(item % tiles_x) * settings.top, j0 = int(item / tiles_x) * settings.top;
+        const pixel_tile top{i0, j0, std::min(i0 + settings.top, o.width),
+                             std::min(j0 + settings.top, o.height)};
+        std::vector<beam_ray>& rays = buffers[worker];
+        tile_rays_of(job, top, us.data(), vs.data(), rays);
+        const auto ray = [&](int i, int j) -> const beam_ray& {
+          return rays[std::size_t(j - j0) * std::size_t(top.width()) + std::size_t(i - i0)];
+        };
+        const H surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
+                             job.plane.up, us.data(), vs.data(),
+                             o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
+                             shrink ? &leaves[worker] : nullptr);
+        const auto cast_leaf = [&](const pixel_tile& t, const H& first, const H& rest_of_ray) {
+          for (int j = t.j0; j < t.j1; ++j)
+            for (int i = t.i0; i < t.i1; ++i) {
+              const beam_ray& r = ray(i, j);
+              if (!r.active()) continue;
+              const beam_ray::remainder rest = r.rest();
+              cast_pixel<X>(first, rest_of_ray, job.s, job.ro, job.out,
+                            std::size_t(j) * std::size_t(o.width) + std::size_t(i), r.dir,
+                            rest.from, rest.first_end, rest.to, r.shared, stats[worker]);
+            }
+        };
+        tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
+        for (int j = top.j0; j < top.j1; ++j)
+          for (int i = top.i0; i < top.i1; ++i)
+            job.out.beam_level[std::size_t(j) * std::size_t(o.width) + std::size_t(i)] =
+                ray(i, j).level;
+      },
+      o.progress);
+  for (const std::size_t e : tile_evaluations)
+    job.out.totals.beam_evaluations += e;
+}
+
 template <class X, class H>
 frame render_frame(const H& h, const scene& s, const render_options& o) {
   check(o);
   check(s);
   const auto start = std::chrono::steady_clock::now();
   frame out = blank_frame(s, o.width, o.height);
-  const root_options ro = search_options(s, o);
-  const double far = far_plane(s);
-  const image_plane plane(s.view, o.width, o.height);
+  frame_job job{
+      s, o, out, search_options(s, o), far_plane(s), image_plane(s.view, o.width, o.height)};
   std::vector<root_stats> stats;
-
-  if (!o.beams || !beams_serve(plane)) {
-    // Rows go to whichever thread is free; each worker keeps its own counts.
-    stats.resize(worker_count(o.height, o.threads));
-    parallel_for(
-        o.height, o.threads,
-        [&](std::size_t row, unsigned worker) {
-          const int j = int(row);
-          for (int i = 0; i < o.width; ++i) {
-            const glm::dvec3 dir = plane.direction(i, j);
-            double t0, t1;
-            if (!ray_domain_of(s, o, far, dir, t0, t1)) continue;
-            cast_pixel<X>(h, s, ro, out, std::size_t(j) * std::size_t(o.width) + std::size_t(i),
-                          dir, t0, t1, t1, 0.0, stats[worker]);
-          }
-        },
-        o.progress);
+  // A surface with a tape is cast through a reference to it, so that its
+  // tape shrunk per tile is the same type: one ray caster either way.
+  if constexpr (tape_surface<H>) {
+    const tape_ref code{&h.as_tape()};
+    if (!o.beams || !beams_serve(job.plane))
+      cast_rows<X>(code, job, stats, o.shrink_tapes);
+    else
+      cast_tiles<X>(code, job, stats, o.shrink_tapes);
   } else {
-    // Tiles go to whichever thread is free: the tile pass, then each pixel's
-    // own search from its front. Tiles are fixed by the image size, so the
-    // frame is the same for any thread count.
-    const beam_settings settings;
-    // 64-bit: at the largest sides, 2^16 x 2^16 tiles of 16 x 16.
-    const std::size_t tiles_x = std::size_t((o.width + settings.top - 1) / settings.top),
-                      tiles_y = std::size_t((o.height + settings.top - 1) / settings.top);
-    std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
-    for (int i = 0; i < o.width; ++i)
-      us[std::size_t(i)] = plane.u(i);
-    for (int j = 0; j < o.height; ++j)
-      vs[std::size_t(j)] = plane.v(j);
-    const box cut = clip_box(s, far);
-    const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
-    stats.resize(workers);
-    std::vector<std::size_t> tile_evaluations(workers);
-    std::vector<std::vector<beam_ray>> buffers(workers);
-    using B = beam_number_t<X>;
-    parallel_for(
-        tiles_x * tiles_y, o.threads,
-        [&](std::size_t item, unsigned worker) {
-          const int i0 = int(item % tiles_x) * settings.top,
-                    j0 = int(item / tiles_x) * settings.top;
-          const pixel_tile t{i0, j0, std::min(i0 + settings.top, o.width),
-                             std::min(j0 + settings.top, o.height)};
-          auto& rays = buffers[worker];
-          rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
-          for (int j = t.j0; j < t.j1; ++j)
-            for (int i = t.i0; i < t.i1; ++i) {
-              beam_ray& r =
-                  rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
-              r.dir = plane.direction(us[std::size_t(i)], vs[std::size_t(j)]);
-              if (!ray_domain_of(s, o, far, r.dir, r.t0, r.t1)) continue;
-              // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
-              const glm::dvec3 p = r.dir * plane.forward;
-              const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
-                                                    (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
-              r.forward = interval<double>(q - e, q + e);
-              // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far
-              // above its enclosure's width for any field of view below
-              // 180 degrees (check(scene)): one product per end.
-              r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
-              r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
-            }
-          beam_pass<B, H> pass(h, s.view.eye, plane.forward, plane.right, plane.up, us.data(),
-                               vs.data(), o.domain == ray_domain::box ? &cut : nullptr, o.narrowing,
-                               settings);
-          tile_evaluations[worker] += pass.run(t, rays);
-          for (int j = t.j0; j < t.j1; ++j)
-            for (int i = t.i0; i < t.i1; ++i) {
-              const beam_ray& r =
-                  rays[std::size_t(j - j0) * std::size_t(t.width()) + std::size_t(i - i0)];
-              const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
-              out.beam_level[k] = r.level;
-              if (!r.active()) continue;
-              const beam_ray::remainder rest = r.rest();
-              cast_pixel<X>(h, s, ro, out, k, r.dir, rest.from, rest.first_end, rest.to, r.shared,
-                            stats[worker]);
-            }
-        },
-        o.progress);
-    for (const std::size_t e : tile_evaluations)
-      out.totals.beam_evaluations += e;
+    if (!o.beams || !beams_serve(job.plane))
+      cast_rows<X>(h, job, stats, false);
+    else
+      cast_tiles<X>(h, job, stats, false);
   }
   sum_up(out, stats);
   out.totals.seconds =

@@ -21,8 +21,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,6 +34,7 @@
 #include "../reduced_affine.hpp"
 #include "../roots.hpp"
 #include "../scene.hpp"
+#include "../tape.hpp"
 
 namespace rangecast::detail {
 
@@ -151,27 +154,47 @@ struct beam_settings {
   std::size_t budget = 48; ///< inclusions per tile at most, before it hands over
 };
 
+/// What one thread keeps to shrink tapes per leaf tile: the tape of its
+/// pixels' first pieces and the buffers of recording and shrinking, grown
+/// once and reused for every tile.
+struct tape_leaf {
+  tape first;
+  tape_record record;
+  tape_scratch scratch;
+};
+
 /// The tile pass of one top-level tile: B is the number type of the chunk
-/// inclusions, H the surface.
+/// inclusions, H the surface. With H a tape_ref and `shrink` given, each
+/// leaf tile evaluates the chunk its pixels' first pieces span once more,
+/// recording which side of each min and max wins there, and those pieces
+/// run the tape shrunk to it. (Shrinking to each tile's whole frustum
+/// ahead, at every level, was measured too: over so long a region little
+/// is decided, and it cost more than it saved on unions of 64 balls.)
 template <class B, class H>
 class beam_pass {
+  static constexpr bool shrinkable = std::same_as<H, tape_ref>;
+
 public:
-  /// `geometry` gives the chunks' frame (E, F, R, U and each pixel's u, v);
-  /// `clip` the box chunks are cut to (IA only; null for the paper's [0, T]).
+  /// E, F, R, U and each pixel's u, v give the chunks' frame; `clip` the box
+  /// chunks are cut to (IA only; null for the paper's [0, T]).
   beam_pass(const H& h, const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& right,
             const glm::dvec3& up, const double* u, const double* v, const box* clip, bool narrowing,
-            const beam_settings& settings)
+            const beam_settings& settings, tape_leaf* shrink = nullptr)
       : h_(h), eye_(eye), f_(forward), r_(right), up_(up), u_(u), v_(v), clip_(clip),
-        narrowing_(narrowing), settings_(settings) {}
+        narrowing_(narrowing), settings_(settings), shrink_(shrink) {}
 
   /// Runs the pass over the pixels of `top`, whose rays are `rays` (row-major
-  /// within top), setting each ray's front, level and shared cost. Returns
-  /// the number of chunk inclusions evaluated.
-  std::size_t run(const pixel_tile& top, std::span<beam_ray> rays) {
+  /// within top), setting each ray's front, level and shared cost, and calls
+  /// leaf(tile, first, h) for each tile that hands its pixels over: their
+  /// searches run `first` (h, or its tape shrunk there) on their first
+  /// pieces and h on the rest. Returns the number of chunk inclusions
+  /// evaluated.
+  template <class Leaf>
+  std::size_t run(const pixel_tile& top, std::span<beam_ray> rays, Leaf&& leaf) {
     top_ = top;
     rays_ = rays;
     evaluations_ = 0;
-    descend(top, 0.0, -1, 1);
+    descend(top, 0.0, -1, 1, leaf);
     return evaluations_;
   }
 
@@ -187,6 +210,16 @@ private:
     double s0 = 0, s1 = 0, sc = 0, sr = 0, uc = 0, ur = 0, vc = 0, vr = 0;
     bool valid = false;
   };
+  /// What every chunk of one tile shares: the directions of its rays,
+  /// D = F + u R + v U over the tile's u and v (plus the slack of the
+  /// pixels' rounded directions), in B, and for AA the symbols of s, u, v.
+  struct tile_rays {
+    B d[3];
+    interval<double> u, v;
+    double slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
+    symbol es{}, eu{}, ev{};
+  };
+
   static constexpr double inf = std::numeric_limits<double>::infinity();
 
   beam_ray& ray(int i, int j) const {
@@ -212,14 +245,16 @@ private:
   /// The tile's front from `front` on, then its four quarters' (or its
   /// pixels' fronts, once it is small or its rays are all done). `step` is
   /// the depth step the parent stalled at (negative for the top tile).
-  void descend(const pixel_tile& t, double front, double step, int level) {
+  template <class Leaf>
+  void descend(const pixel_tile& t, double front, double step, int level, Leaf& leaf) {
     double s_a, s_b;
     int active;
     if (!depth_range(t, s_a, s_b, active)) return;
     const std::size_t before = evaluations_;
     double reach = s_b;
     last_.valid = false;
-    const double s = advance(t, std::max(front, s_a), s_b, reach, step);
+    const tile_rays rays = rays_of(t);
+    const double s = advance(t, rays, std::max(front, s_a), s_b, reach, step);
     const double share = double(evaluations_ - before) / active;
     const bool done = s >= s_b;
     const bool smallest = t.width() <= settings_.smallest && t.height() <= settings_.smallest;
@@ -238,11 +273,55 @@ private:
         r.level = std::uint8_t(level);
         if (narrow_pixels && r.active()) narrow_pixel(r, t, i, j);
       }
-    if (done || smallest) return;
+    if (done || smallest) {
+      const H* first = &h_;
+      [[maybe_unused]] std::conditional_t<shrinkable, tape_ref, char> shrunk{};
+      if constexpr (shrinkable)
+        if (shrink_ && !done && h_.code->choices() > 0)
+          first = shrink_first_pieces(t, rays, shrunk);
+      leaf(t, *first, h_);
+      return;
+    }
     const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
     for (const pixel_tile q : {pixel_tile{t.i0, t.j0, im, jm}, pixel_tile{im, t.j0, t.i1, jm},
                                pixel_tile{t.i0, jm, im, t.j1}, pixel_tile{im, jm, t.i1, t.j1}})
-      if (q.i0 < q.i1 && q.j0 < q.j1) descend(q, s, step, level + 1);
+      if (q.i0 < q.i1 && q.j0 < q.j1) descend(q, s, step, level + 1, leaf);
+  }
+
+  /// The surface for the first pieces of the pixels of leaf tile t, where
+  /// its front stalled (the surface the tile could not exclude is there):
+  /// h's tape shrunk to the chunk they span, by one inclusion over it that
+  /// records, or h if nothing is decided there. The chunk starts where
+  /// rest() starts the pixels, at their fronts rounded down to a ray
+  /// parameter, which may be a hair shallower than the front.
+  const H* shrink_first_pieces(const pixel_tile& t, const tile_rays& rays, tape_ref& shrunk) {
+    double lo = inf, hi = -inf;
+    int searching = 0;
+    for (int j = t.j0; j < t.j1; ++j)
+      for (int i = t.i0; i < t.i1; ++i) {
+        const beam_ray& r = ray(i, j);
+        if (!r.active()) continue;
+        const beam_ray::remainder rest = r.rest();
+        if (rest.empty()) continue;
+        ++searching;
+        lo = std::min(lo, rounding::outward::down(rest.from * r.forward.lower()));
+        hi = std::max(hi, rounding::outward::up(rest.first_end * r.forward.upper()));
+      }
+    if (!(lo <= hi)) return &h_;
+    // Its cost is the searching pixels' share, as every tile inclusion's is.
+    ++evaluations_;
+    for (int j = t.j0; j < t.j1; ++j)
+      for (int i = t.i0; i < t.i1; ++i) {
+        beam_ray& r = ray(i, j);
+        if (r.active() && !r.rest().empty()) r.shared += 1.0 / searching;
+      }
+    const auto p = chunk_point(rays, lo, hi);
+    if (!p) return &h_;
+    (void)(*h_.code)((*p)[0], (*p)[1], (*p)[2], shrink_->record);
+    if (shrink_->record.decided == 0) return &h_;
+    h_.code->shrink(shrink_->record, shrink_->first, shrink_->scratch);
+    shrunk = {&shrink_->first, h_.pieces};
+    return &shrunk;
   }
 
   /// Pushes the proven-empty front from s towards s_end: the step grows
@@ -251,7 +330,8 @@ private:
   /// the end of the last chunk that was not excluded, `step` the step it
   /// stalled at (in: the parent's, where a quarter starts: about twice its
   /// own stall step, so that it neither wastes halvings nor overshoots).
-  double advance(const pixel_tile& t, double s, double s_end, double& reach, double& step) {
+  double advance(const pixel_tile& t, const tile_rays& rays, double s, double s_end, double& reach,
+                 double& step) {
     // The tile's width across its rays per unit depth.
     const double across = std::max(u_[t.i1 - 1] - u_[t.i0], v_[t.j0] - v_[t.j1 - 1]);
     const auto stall_step = [&](double depth) {
@@ -259,7 +339,6 @@ private:
     };
     if (step < 0) step = std::max(4 * stall_step(s), (s_end - s) / 4);
     step = std::max(step, 2 * stall_step(s));
-    const tile_rays rays = rays_of(t);
     for (std::size_t n = 0; s < s_end && n < settings_.budget; ++n) {
       if (step < stall_step(s)) break;
       double lo = s;
@@ -365,16 +444,6 @@ private:
     return rounding::outward::up(r * (1 + double(n + 2) * std::numeric_limits<double>::epsilon()));
   }
 
-  /// What every chunk of one tile shares: the directions of its rays,
-  /// D = F + u R + v U over the tile's u and v (plus the slack of the
-  /// pixels' rounded directions), in B, and for AA the symbols of s, u, v.
-  struct tile_rays {
-    B d[3];
-    interval<double> u, v;
-    double slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
-    symbol es{}, eu{}, ev{};
-  };
-
   tile_rays rays_of(const pixel_tile& t) const {
     using safe = interval<double>;
     tile_rays r;
@@ -410,24 +479,38 @@ private:
     return r;
   }
 
-  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty;
-  /// with AA narrowing, s0 rises to where the parallelogram starts.
-  chunk test(const tile_rays& r, double& s0, double s1) {
+  /// The points of the chunk of tile rays r over depths [s0, s1], in B; in
+  /// IA cut to the box the rays search (nullopt if that leaves none).
+  std::optional<std::array<B, 3>> chunk_point(const tile_rays& r, double s0, double s1) const {
+    std::array<B, 3> p;
     if constexpr (interval_number<B>) {
       const B bs(s0, s1);
-      B p[3];
       for (int a = 0; a < 3; ++a) {
         p[a] = eye_[a] + bs * r.d[a];
         // The rays search inside the box only: the chunk outside it is not theirs.
         if (clip_) p[a] = intersect(p[a], B(clip_->lo[a], clip_->hi[a]));
-        if (p[a].is_empty()) return chunk::empty;
+        if (p[a].is_empty()) return std::nullopt;
       }
-      return contains(h_(p[0], p[1], p[2]), 0.0) ? chunk::maybe : chunk::empty;
+    } else {
+      const auto [sc, sr] = center_radius(s0, s1);
+      const B bs(sc, sr, r.es);
+      for (int a = 0; a < 3; ++a)
+        p[a] = eye_[a] + bs * r.d[a];
+    }
+    return p;
+  }
+
+  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty;
+  /// with AA narrowing, s0 rises to where the parallelogram starts.
+  chunk test(const tile_rays& r, double& s0, double s1) {
+    const auto p = chunk_point(r, s0, s1);
+    if (!p) return chunk::empty;
+    if constexpr (interval_number<B>) {
+      return contains(h_((*p)[0], (*p)[1], (*p)[2]), 0.0) ? chunk::maybe : chunk::empty;
     } else {
       using I = typename B::interval_type;
       const auto [sc, sr] = center_radius(s0, s1);
-      const B bs(sc, sr, r.es);
-      const B f = h_(eye_[0] + bs * r.d[0], eye_[1] + bs * r.d[1], eye_[2] + bs * r.d[2]);
+      const B f = h_((*p)[0], (*p)[1], (*p)[2]);
       const I range = to_interval(f);
       last_.valid = false;
       if (!contains(range, 0.0)) return chunk::empty;
@@ -459,6 +542,7 @@ private:
   const box* clip_;
   bool narrowing_;
   beam_settings settings_;
+  tape_leaf* shrink_;
   pixel_tile top_{};
   std::span<beam_ray> rays_;
   std::size_t evaluations_ = 0;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -29,14 +30,15 @@ class piece_stack {
 public:
   struct piece {
     T lo, hi;
+    std::uint32_t level; ///< for a piecewise_function: the version of f it runs
   };
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
-  void push(T lo, T hi) {
+  void push(T lo, T hi, std::uint32_t level = 0) {
     if (size_ < inline_.size())
-      inline_[size_] = {lo, hi};
+      inline_[size_] = {lo, hi, level};
     else
-      spill_.push_back({lo, hi});
+      spill_.push_back({lo, hi, level});
     ++size_;
   }
   piece pop() noexcept {
@@ -503,11 +505,23 @@ bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::valu
   return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
 }
 
+/// A function some of whose versions are shorter on part of the domain
+/// (along_ray over a tape: the tape shrunk to a piece). The search selects
+/// the version a piece runs by its level, evaluates it recording what it
+/// can decide there, and asks for the level of the version shrunk to that
+/// piece, which the pieces split off it run. Level 0 is f itself.
+template <class F, class X>
+concept piecewise_function = requires(F& f, const X& t, std::uint32_t level) {
+  f.select(level);
+  { f.recording(t) } -> std::convertible_to<X>;
+  { f.shrunk_level() } -> std::convertible_to<std::uint32_t>;
+};
+
 /// The iterative search shared by first_root and all_roots.
 template <inclusion_number X, class F>
 class root_search {
   using T = typename X::value_type;
-  using point = point_interval<X>;             // point enclosures of f
+  using point = point_interval<X>; // point enclosures of f
 
 public:
   root_search(F& f, T a, T b, const root_options& options)
@@ -533,7 +547,7 @@ public:
     auto& stack = stack_;
     const auto t_symbol = t_symbol_;
     while (!stack.empty()) {
-      auto [lo, hi] = stack.pop();
+      auto [lo, hi, level] = stack.pop();
       if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
         stack = {};
         return root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget};
@@ -547,9 +561,27 @@ public:
       // 1. The range test: no zero in F means no root in the piece.
       const unsigned clips = domain_clips;
       const T piece_lo = lo, piece_hi = hi;
-      const X fx = f_(variable(lo, hi, t_symbol));
+      const X fx = [&] {
+        if constexpr (piecewise) {
+          f_.select(level);
+          return X(f_.recording(variable(lo, hi, t_symbol)));
+        } else {
+          return f_(variable(lo, hi, t_symbol));
+        }
+      }();
       ++stats_.f_evaluations;
       if (!contains(to_interval(fx), T(0))) continue;
+      // What the pieces split off this one run: f shrunk to it, if it shrinks.
+      std::uint32_t child = level;
+      bool shrunk = false;
+      const auto inner = [&] {
+        if constexpr (piecewise)
+          if (!shrunk) {
+            shrunk = true;
+            child = f_.shrunk_level();
+          }
+        return child;
+      };
       // Only where f is continuous can a sign change prove a root: a bounded
       // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
       // root), and no clipped operand means no edge of f's domain.
@@ -591,7 +623,7 @@ public:
         if (X::rounding_type::encloses && (lo != piece_lo || hi != piece_hi)) {
           const T piece_m = std::midpoint(piece_lo, piece_hi);
           if (!(piece_hi - piece_lo < tolerance) && piece_lo < piece_m && piece_m < piece_hi) {
-            stack.push(lo, hi);
+            stack.push(lo, hi, inner());
             continue;
           }
         }
@@ -603,8 +635,8 @@ public:
             opt_.unproven_refinement < 1 && refine_hi_ == -inf && lo < m && m < hi) {
           refine_hi_ = hi;
           refined_tolerance_ = T(opt_.tolerance * opt_.unproven_refinement);
-          stack.push(m, hi);
-          stack.push(lo, m);
+          stack.push(m, hi, inner());
+          stack.push(lo, m, child);
           ++stats_.subdivisions;
           continue;
         }
@@ -639,8 +671,8 @@ public:
       }
 
       // 4. Split, left half on top so that roots come out in order.
-      stack.push(m, hi);
-      stack.push(lo, m);
+      stack.push(m, hi, inner());
+      stack.push(lo, m, child);
       ++stats_.subdivisions;
       stats_.max_depth = std::max(stats_.max_depth, stack.size());
     }
@@ -649,6 +681,7 @@ public:
 
 private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
+  static constexpr bool piecewise = piecewise_function<F, X>;
 
   /// t on [lo, hi] in X; for affine t0 + t1 e on the held symbol.
   template <class Symbol>

@@ -1,0 +1,534 @@
+// rangecast/tape.hpp: the compiled form of an equation, and tapes that
+// shrink per region.
+//
+// A tape is SSA instructions (operation, operands, constant) run by one loop
+// over a slot array of the number type, so one piece of code serves double,
+// interval, affine and dual; expression.hpp makes one from text. Evaluated
+// over a region in an inclusion type, a tape can record, for each min and
+// max, which side won outright there (its range wholly below, or above, the
+// other's); shrink() then gives the tape h is on that region: each decided
+// min or max replaced by its winner and every instruction only the losers
+// read dropped, its slots numbered anew. Sub-regions (a tile's quarters, its
+// pixels' rays) run the short tape and may shrink it further: a union of
+// 512 balls runs the few balls near a tile. The idea is Fidget's and
+// libfive's, for voxel tiles; here it goes along rays and through beams.
+//
+// What a shrunk tape computes: on its region, the same real function as its
+// parent (a decided min(a, b) is a there); a number type's enclosure of it
+// may be tighter than the parent's (the winner's own, where the parent's
+// min of two overlapping enclosures, in a sub-region, or AA's linearized
+// min, would be wider), never looser, so a search may take another path
+// to the same roots. A min or max is decided only where the loser is
+// defined on the whole region (no sqrt or log of a possibly negative
+// number, no division by a possibly zero one below it): where it is not,
+// h itself is undefined, and the short tape must not define it.
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <new>
+#include <span>
+#include <vector>
+
+#include "scalar.hpp"
+
+namespace rangecast {
+
+namespace detail {
+
+/// The scalar of a number type: the innermost value_type (dual<interval<float>>
+/// has float), or the type itself for double and float.
+template <class X>
+struct tape_scalar {
+  using type = X;
+};
+template <class X>
+requires requires { typename X::value_type; }
+struct tape_scalar<X> {
+  using type = typename tape_scalar<typename X::value_type>::type;
+};
+template <class X>
+using tape_scalar_t = typename tape_scalar<X>::type;
+
+} // namespace detail
+
+/// A number type a tape runs on: the shared API, and constants made from its
+/// scalar. double, float, interval, affine and dual of those all are.
+template <class X>
+concept tape_number = std::copyable<X> &&
+    requires(const X& a, const X& b, detail::tape_scalar_t<X> c, int n) {
+  X(c);
+  { a + b } -> std::convertible_to<X>;
+  { a - b } -> std::convertible_to<X>;
+  { (a * b) } -> std::convertible_to<X>;
+  { a / b } -> std::convertible_to<X>;
+  { a + c } -> std::convertible_to<X>;
+  { a - c } -> std::convertible_to<X>;
+  { c - a } -> std::convertible_to<X>;
+  { (c * a) } -> std::convertible_to<X>;
+  { a / c } -> std::convertible_to<X>;
+  { c / a } -> std::convertible_to<X>;
+  { -a } -> std::convertible_to<X>;
+  { sqr(a) } -> std::convertible_to<X>;
+  { pow(a, n) } -> std::convertible_to<X>;
+  { sqrt(a) } -> std::convertible_to<X>;
+  { exp(a) } -> std::convertible_to<X>;
+  { log(a) } -> std::convertible_to<X>;
+  { sin(a) } -> std::convertible_to<X>;
+  { cos(a) } -> std::convertible_to<X>;
+  { abs(a) } -> std::convertible_to<X>;
+  { min(a, b) } -> std::convertible_to<X>;
+  { max(a, b) } -> std::convertible_to<X>;
+};
+
+namespace detail {
+
+/// The operations of a tape. a and b are operands, c a constant, n an integer.
+enum class tape_op : std::uint8_t {
+  variable, ///< x, y or z (n = 0, 1, 2): an input, never executed
+  constant, ///< c as a number (min and max take their constants so)
+  add,      ///< a + b
+  sub,      ///< a - b
+  mul,      ///< a * b
+  div,      ///< a / b
+  add_c,    ///< a + c
+  sub_c,    ///< a - c
+  rsub_c,   ///< c - a
+  mul_c,    ///< c * a
+  div_c,    ///< a / c
+  rdiv_c,   ///< c / a
+  neg,      ///< -a
+  sqr,      ///< a^2
+  pow,      ///< a^n
+  sqrt,
+  exp,
+  log,
+  sin,
+  cos,
+  abs,
+  min, ///< min(a, b)
+  max, ///< max(a, b)
+};
+
+/// One SSA value: an operation on earlier values (by index).
+struct tape_node {
+  tape_op op;
+  std::uint32_t a = 0, b = 0;
+  int n = 0;
+  double c = 0;
+};
+
+/// One step of the compiled tape: operands and result are slots.
+struct tape_instruction {
+  tape_op op;
+  std::uint32_t out, a, b;
+  int n;
+  double c;
+};
+
+/// A tape's slots for one evaluation: on the stack while they fit in 8 KiB,
+/// else on the heap. Only the slots the tape uses are constructed. (Not
+/// std::uninitialized_default_construct_n: <memory> brings <ostream>.)
+template <class X>
+class tape_slots {
+public:
+  static constexpr std::size_t inline_capacity = 8192 / sizeof(X);
+
+  explicit tape_slots(std::size_t n) : n_(n) {
+    if (n <= inline_capacity) {
+      for (std::size_t k = 0; k < n; ++k)
+        ::new (static_cast<void*>(buffer_.data() + k * sizeof(X))) X;
+      data_ = std::launder(reinterpret_cast<X*>(buffer_.data()));
+    } else {
+      heap_.resize(n);
+      data_ = heap_.data();
+    }
+  }
+  ~tape_slots() {
+    if (heap_.empty())
+      for (std::size_t k = 0; k < n_; ++k)
+        data_[k].~X();
+  }
+  tape_slots(const tape_slots&) = delete;
+  tape_slots& operator=(const tape_slots&) = delete;
+
+  X& operator[](std::uint32_t i) noexcept { return data_[i]; }
+
+private:
+  alignas(X) std::array<unsigned char, inline_capacity * sizeof(X)> buffer_;
+  std::vector<X> heap_;
+  std::size_t n_;
+  X* data_;
+};
+
+/// Whether an operation reads b.
+constexpr bool is_binary(tape_op op) noexcept {
+  return op == tape_op::add || op == tape_op::sub || op == tape_op::mul || op == tape_op::div ||
+         op == tape_op::min || op == tape_op::max;
+}
+
+/// What an evaluation over a region proved of one min or max: that its
+/// left (a) or right (b) operand is the result everywhere there, or neither.
+enum class tape_choice : std::uint8_t { both, left, right };
+
+/// What a recording evaluation writes: a choice per min and max, in tape
+/// order, and per slot whether its value may be undefined somewhere in the
+/// region. Kept by the caller, so that recording allocates nothing once
+/// the buffers have grown.
+struct tape_record {
+  std::vector<tape_choice> choices;
+  std::vector<std::uint8_t> partial;
+  std::size_t decided = 0; ///< choices that are not both
+};
+
+/// The buffers shrink() works in, kept by the caller for the same reason.
+struct tape_scratch {
+  std::vector<tape_node> nodes;
+  std::vector<std::uint32_t> alias, renamed, last_use, slot, free;
+  std::vector<std::uint8_t> live;
+};
+
+} // namespace detail
+
+/// A compiled tape h(x, y, z): callable on three numbers of one type, as a
+/// lambda [](auto x, auto y, auto z) is. Evaluation allocates nothing while
+/// the slots fit in 8 KiB (Table 1 needs at most 8; a slot is one number);
+/// it is const, and safe on many threads.
+class tape {
+public:
+  tape() = default;
+  /// From SSA nodes: x, y and z (variables 0, 1, 2) first, every node's
+  /// operands before it; the tape computes `root` and what it reads.
+  tape(std::span<const detail::tape_node> nodes, std::uint32_t root) {
+    detail::tape_scratch scratch;
+    assign(nodes, root, scratch);
+  }
+
+  /// h(x, y, z), computed in X.
+  template <tape_number X>
+  X operator()(const X& x, const X& y, const X& z) const {
+    return run<false>(x, y, z, nullptr);
+  }
+
+  /// h over a region, in an inclusion type X, recording into `record`
+  /// which side of each min and max won there (see shrink).
+  template <tape_number X>
+  X operator()(const X& x, const X& y, const X& z, detail::tape_record& record) const {
+    record.choices.assign(choices_, detail::tape_choice::both);
+    record.partial.assign(slot_count_, 0);
+    record.decided = 0;
+    return run<true>(x, y, z, &record);
+  }
+
+  /// The instructions one evaluation runs.
+  std::size_t operations() const noexcept { return code_.size(); }
+  /// The numbers one evaluation holds at once, the inputs included.
+  std::size_t slots() const noexcept { return slot_count_; }
+  /// The min and max instructions: what a recording evaluation decides.
+  std::size_t choices() const noexcept { return choices_; }
+
+  /// Makes `out` this tape on the region `record` was recorded on: each
+  /// decided min or max replaced by its winner, each instruction that only
+  /// losers read dropped, the slots allocated anew. `out` keeps its
+  /// buffers, so that shrinking allocates nothing once they have grown.
+  void shrink(const detail::tape_record& record, tape& out, detail::tape_scratch& scratch) const;
+
+private:
+  template <bool Record, class X>
+  X run(const X& x, const X& y, const X& z, detail::tape_record* record) const;
+
+  void assign(std::span<const detail::tape_node> nodes, std::uint32_t root,
+              detail::tape_scratch& scratch);
+
+  std::vector<detail::tape_node> ssa_; // inputs 0, 1, 2, then one node per instruction
+  std::vector<detail::tape_instruction> code_;
+  std::uint32_t root_ = 0; // in ssa_
+  std::uint32_t slot_count_ = 3, result_slot_ = 0, choices_ = 0;
+};
+
+namespace detail {
+
+/// The tapes one root search at a time runs on its pieces: level k >= 1 is
+/// a tape shrunk k times, from the tape the search started with (level 0)
+/// down to the piece being searched. Kept per thread and reused.
+struct tape_pieces {
+  std::vector<tape> tapes;
+  tape_record record;
+  tape_scratch scratch;
+};
+
+} // namespace detail
+
+/// A tape by reference, callable as the tape is: what the renderer hands
+/// its searches, so that a shrunk tape costs no copy. With `pieces` set, a
+/// root search along a ray shrinks it further per piece (along_ray).
+struct tape_ref {
+  const tape* code;
+  detail::tape_pieces* pieces = nullptr;
+  template <tape_number X>
+  X operator()(const X& x, const X& y, const X& z) const {
+    return (*code)(x, y, z);
+  }
+};
+
+/// A surface that carries a tape the renderer may shrink (expression does).
+template <class H>
+concept tape_surface = requires(const H& h) {
+  { h.as_tape() } -> std::same_as<const tape&>;
+};
+
+// ---- implementation ----
+
+namespace detail {
+
+/// Whether v may be undefined somewhere: empty, as sqrt and log of negative
+/// numbers and division by zero are.
+template <class X>
+bool may_be_undefined(const X& v) {
+  return to_interval(v).is_empty();
+}
+
+/// Whether op's result may be undefined somewhere in the region, where its
+/// operands are defined: a domain that their enclosures may leave.
+template <class X>
+bool may_leave_domain(const tape_instruction& i, const X& a, const X& b) {
+  switch (i.op) {
+  case tape_op::sqrt:
+    return !(to_interval(a).lower() >= 0);
+  case tape_op::log:
+    return !(to_interval(a).lower() > 0);
+  case tape_op::div:
+    return contains(to_interval(b), 0.0);
+  case tape_op::rdiv_c:
+    return contains(to_interval(a), 0.0);
+  case tape_op::div_c:
+    return i.c == 0;
+  case tape_op::pow:
+    return i.n < 0 && contains(to_interval(a), 0.0);
+  default:
+    return false;
+  }
+}
+
+} // namespace detail
+
+template <bool Record, class X>
+X tape::run(const X& x, const X& y, const X& z, detail::tape_record* record) const {
+  using detail::tape_choice;
+  using detail::tape_op;
+  using S = detail::tape_scalar_t<X>;
+  detail::tape_slots<X> s(slot_count_);
+  s[0] = x;
+  s[1] = y;
+  s[2] = z;
+  [[maybe_unused]] std::size_t choice = 0;
+  if constexpr (Record)
+    for (std::uint32_t v = 0; v < 3; ++v)
+      record->partial[v] = detail::may_be_undefined(s[v]);
+  for (const detail::tape_instruction& i : code_) {
+    X& out = s[i.out]; // never an operand's slot
+    const X& a = s[i.a];
+    if constexpr (Record) {
+      // Before out is written: out may be the slot of a dead operand's.
+      const bool binary = detail::is_binary(i.op), reads = i.op != tape_op::constant;
+      const bool pa = reads && record->partial[i.a], pb = binary && record->partial[i.b];
+      bool partial = pa || pb || (reads && detail::may_leave_domain(i, a, s[i.b]));
+      if (i.op == tape_op::min || i.op == tape_op::max) {
+        const X& b = s[i.b];
+        const bool a_wins = i.op == tape_op::min ? certainly_le(a, b) : certainly_ge(a, b);
+        const bool b_wins = i.op == tape_op::min ? certainly_le(b, a) : certainly_ge(b, a);
+        tape_choice& c = record->choices[choice++];
+        // The loser must be defined on the whole region: else so is not h.
+        if (a_wins && !pb) {
+          c = tape_choice::left;
+          partial = pa;
+        } else if (b_wins && !pa) {
+          c = tape_choice::right;
+          partial = pb;
+        }
+        record->decided += c != tape_choice::both;
+      }
+      record->partial[i.out] = partial;
+    }
+    switch (i.op) {
+    case tape_op::variable:
+      break;
+    case tape_op::constant:
+      out = X(S(i.c));
+      break;
+    case tape_op::add:
+      out = a + s[i.b];
+      break;
+    case tape_op::sub:
+      out = a - s[i.b];
+      break;
+    case tape_op::mul:
+      out = a * s[i.b];
+      break;
+    case tape_op::div:
+      out = a / s[i.b];
+      break;
+    case tape_op::add_c:
+      out = a + S(i.c);
+      break;
+    case tape_op::sub_c:
+      out = a - S(i.c);
+      break;
+    case tape_op::rsub_c:
+      out = S(i.c) - a;
+      break;
+    case tape_op::mul_c:
+      out = S(i.c) * a;
+      break;
+    case tape_op::div_c:
+      out = a / S(i.c);
+      break;
+    case tape_op::rdiv_c:
+      out = S(i.c) / a;
+      break;
+    case tape_op::neg:
+      out = -a;
+      break;
+    case tape_op::sqr:
+      out = sqr(a);
+      break;
+    case tape_op::pow:
+      out = pow(a, i.n);
+      break;
+    case tape_op::sqrt:
+      out = sqrt(a);
+      break;
+    case tape_op::exp:
+      out = exp(a);
+      break;
+    case tape_op::log:
+      out = log(a);
+      break;
+    case tape_op::sin:
+      out = sin(a);
+      break;
+    case tape_op::cos:
+      out = cos(a);
+      break;
+    case tape_op::abs:
+      out = abs(a);
+      break;
+    case tape_op::min:
+      out = min(a, s[i.b]);
+      break;
+    case tape_op::max:
+      out = max(a, s[i.b]);
+      break;
+    }
+  }
+  return s[result_slot_];
+}
+
+/// Compiles SSA nodes to slots: each value gets a slot from the free ones,
+/// and gives it back after its last use, so the tape needs as many slots as
+/// values are alive at once. A result never shares a slot with its
+/// operands. Only what the root reads is compiled.
+inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t root,
+                         detail::tape_scratch& scratch) {
+  using detail::tape_op;
+  const std::uint32_t n = std::uint32_t(nodes.size());
+  constexpr std::uint32_t never = std::numeric_limits<std::uint32_t>::max();
+  // What the root reads, by a walk from the end (operands come first).
+  std::vector<std::uint8_t>& live = scratch.live;
+  live.assign(n, 0);
+  live[root] = 1;
+  for (std::uint32_t i = n; i-- > 3;)
+    if (live[i] && nodes[i].op != tape_op::constant) {
+      live[nodes[i].a] = 1;
+      if (detail::is_binary(nodes[i].op)) live[nodes[i].b] = 1;
+    }
+  // The live nodes, renumbered: inputs stay 0, 1, 2.
+  std::vector<std::uint32_t>& renamed = scratch.renamed;
+  renamed.assign(n, 0);
+  ssa_.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (i >= 3 && !live[i]) continue;
+    detail::tape_node node = nodes[i];
+    if (i >= 3 && node.op != tape_op::constant) {
+      node.a = renamed[node.a];
+      if (detail::is_binary(node.op)) node.b = renamed[node.b];
+    }
+    renamed[i] = std::uint32_t(ssa_.size());
+    ssa_.push_back(node);
+  }
+  const std::uint32_t m = std::uint32_t(ssa_.size()), top = renamed[root];
+  std::vector<std::uint32_t>& last_use = scratch.last_use;
+  std::vector<std::uint32_t>& slot = scratch.slot;
+  std::vector<std::uint32_t>& free = scratch.free;
+  last_use.assign(m, 0);
+  slot.assign(m, 0);
+  free.clear();
+  for (std::uint32_t i = 3; i < m; ++i)
+    if (ssa_[i].op != tape_op::constant) {
+      last_use[ssa_[i].a] = i;
+      if (detail::is_binary(ssa_[i].op)) last_use[ssa_[i].b] = i;
+    }
+  last_use[top] = never;
+  slot_count_ = 3;
+  for (std::uint32_t v = 0; v < 3; ++v) {
+    slot[v] = v;
+    if (last_use[v] == 0) free.push_back(v); // an unused input
+  }
+  code_.clear();
+  choices_ = 0;
+  for (std::uint32_t i = 3; i < m; ++i) {
+    const detail::tape_node& node = ssa_[i];
+    if (free.empty()) {
+      slot[i] = slot_count_++;
+    } else {
+      slot[i] = free.back();
+      free.pop_back();
+    }
+    const bool binary = detail::is_binary(node.op);
+    const bool reads = node.op != tape_op::constant;
+    code_.push_back(
+        {node.op, slot[i], reads ? slot[node.a] : 0, binary ? slot[node.b] : 0, node.n, node.c});
+    choices_ += node.op == tape_op::min || node.op == tape_op::max;
+    if (reads && last_use[node.a] == i) free.push_back(slot[node.a]);
+    if (binary && node.b != node.a && last_use[node.b] == i) free.push_back(slot[node.b]);
+  }
+  root_ = top;
+  result_slot_ = slot[top];
+}
+
+inline void tape::shrink(const detail::tape_record& record, tape& out,
+                         detail::tape_scratch& scratch) const {
+  using detail::tape_choice;
+  using detail::tape_op;
+  // Each value's stand-in: itself, or a decided min's or max's winner's.
+  const std::uint32_t n = std::uint32_t(ssa_.size());
+  std::vector<std::uint32_t>& alias = scratch.alias;
+  alias.resize(n);
+  std::size_t choice = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    alias[i] = i;
+    const detail::tape_node& node = ssa_[i];
+    if (i < 3 || (node.op != tape_op::min && node.op != tape_op::max)) continue;
+    const tape_choice c = record.choices[choice++];
+    if (c == tape_choice::left) alias[i] = alias[node.a];
+    if (c == tape_choice::right) alias[i] = alias[node.b];
+  }
+  // The nodes with every operand read through its stand-in; assign() keeps
+  // what the root's stand-in reads.
+  std::vector<detail::tape_node>& rewritten = scratch.nodes;
+  rewritten.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    detail::tape_node node = ssa_[i];
+    if (i >= 3 && node.op != tape_op::constant) {
+      node.a = alias[node.a];
+      if (detail::is_binary(node.op)) node.b = alias[node.b];
+    }
+    rewritten[i] = node;
+  }
+  out.assign(rewritten, alias[root_], scratch);
+}
+
+} // namespace rangecast

@@ -1,0 +1,99 @@
+// Tests for shrinking tapes in rangecast/raycast.hpp (render_options::
+// shrink_tapes): a parsed model rendered with its tape shrunk per leaf tile
+// and per piece of each pixel's search must find the same first roots as
+// with the whole tape everywhere, in IA, AA and reduced AA, with beams and
+// without. A search may take another path (a shrunk tape's enclosure is
+// the winner's own, tighter than a min of two enclosures), so frames are
+// compared as beams are against per-ray: every proven pixel agrees to the
+// tolerance, and unproven disagreements are a handful of grazing rays.
+// Without min or max nothing shrinks, and the frame is the same bytes.
+#include "catch.hpp"
+
+#include "agreement.hpp"
+#include "csg_support.hpp"
+#include "raycast_support.hpp"
+
+#include <rangecast/expression.hpp>
+
+#include <string>
+
+namespace {
+
+scene model_view() {
+  scene s;
+  s.bounds = {glm::dvec3(-1.25), glm::dvec3(1.25)};
+  s.view = camera{{2.6, -3.4, 2.2}, {0, 0, 0}, {0, 0, 1}, 44};
+  return s;
+}
+
+template <class X>
+void check_models(const char* arith) {
+  rctest::rng g(77);
+  const scene s = model_view();
+  int seen = 0; // models whose surface the view shows
+  for (int m = 0; m < 8; ++m) {
+    const std::string text = rctest::csg(g, 2 + m % 2);
+    const expression h = parse(text);
+    for (const bool beams : {true, false}) {
+      render_options o;
+      o.width = o.height = beams ? 40 : 24;
+      o.threads = 2;
+      o.beams = beams;
+      o.shrink_tapes = false;
+      const frame whole = render<X>(h, s, o);
+      o.shrink_tapes = true;
+      const frame shrunk = render<X>(h, s, o);
+      check_frame(shrunk, s, o);
+      const bench::agreement a =
+          bench::compare_frames(whole, shrunk, o.tolerance * s.bounds.diagonal());
+      INFO(arith << ", model " << m << (beams ? ", beams" : ", per ray") << ": "
+                 << whole.totals.hits << " hits, " << whole.totals.inclusion_evaluations()
+                 << " evaluations whole, " << shrunk.totals.inclusion_evaluations() << " shrunk; "
+                 << (a.broken.empty() ? std::string("none broken") : a.broken[0]) << "\n"
+                 << text);
+      CHECK(a.broken.empty());
+      CHECK(a.unproven.size() <= a.compared / 100 + 2);
+      seen += beams && whole.totals.hits > 0;
+    }
+  }
+  CHECK(seen >= 4); // some random models are empty in the box, not most
+}
+
+} // namespace
+
+TEST_CASE("shrunk tapes find the whole tape's first roots on random CSG models: IA",
+          "[raycast][shrink]") {
+  check_models<interval<>>("ia");
+}
+
+TEST_CASE("shrunk tapes find the whole tape's first roots on random CSG models: AA",
+          "[raycast][shrink]") {
+  check_models<affine<double, 16>>("aa");
+}
+
+TEST_CASE("shrunk tapes find the whole tape's first roots on random CSG models: reduced AA",
+          "[raycast][shrink]") {
+  check_models<reduced_affine<>>("raa");
+}
+
+TEST_CASE("without min or max, shrinking changes nothing", "[raycast][shrink]") {
+  // Table 1's torus and Mitchell's surface, parsed: the same bytes either way.
+  for (const char* text :
+       {"(x^2 + y^2 + z^2 - 1 - 0.25)^2 - 4(x^2 + y^2)",
+        "4(x^4 + (y^2 + z^2)^2) + 17x^2(y^2 + z^2) - 20(x^2 + y^2 + z^2) + 17"}) {
+    const expression h = parse(text);
+    scene s = model_view();
+    s.bounds = {glm::dvec3(-2.0), glm::dvec3(2.0)};
+    render_options o;
+    o.width = o.height = 32;
+    o.shrink_tapes = false;
+    const frame whole = render<reduced_affine<>>(h, s, o);
+    o.shrink_tapes = true;
+    const frame shrunk = render<reduced_affine<>>(h, s, o);
+    INFO(text);
+    CHECK(whole.totals.hits > 0);
+    CHECK(whole.depth == shrunk.depth);
+    CHECK(whole.status == shrunk.status);
+    CHECK(whole.cost == shrunk.cost);
+  }
+}
