@@ -25,6 +25,7 @@
 #include <span>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -154,11 +155,11 @@ struct beam_settings {
   std::size_t budget = 48; ///< inclusions per tile at most, before it hands over
 };
 
-/// What one thread keeps to shrink tapes per leaf tile: the tape of its
-/// pixels' first pieces and the buffers of recording and shrinking, grown
-/// once and reused for every tile.
+/// What one thread keeps to shrink tapes per leaf tile: the tapes of its
+/// pixels' first pieces and of the rest of their rays, and the buffers of recording and shrinking,
+/// grown once and reused for every tile.
 struct tape_leaf {
-  tape first;
+  tape first, rest;
   tape_record record;
   tape_scratch scratch;
 };
@@ -274,12 +275,29 @@ private:
         if (narrow_pixels && r.active()) narrow_pixel(r, t, i, j);
       }
     if (done || smallest) {
-      const H* first = &h_;
-      [[maybe_unused]] std::conditional_t<shrinkable, tape_ref, char> shrunk{};
+      // The pixels search from their fronts: the first pieces where the
+      // tile stalled (the surface it could not exclude is there), the rest
+      // beyond. Each part runs h's tape shrunk to its chunk of the frustum;
+      // the rest's is long, but still drops what lies far from the tile.
+      const H *first = &h_, *rest = &h_;
+      [[maybe_unused]] std::conditional_t<shrinkable, tape_ref, char> first_tape{}, rest_tape{};
       if constexpr (shrinkable)
-        if (shrink_ && !done && h_.code->choices() > 0)
-          first = shrink_first_pieces(t, rays, shrunk);
-      leaf(t, *first, h_);
+        if (shrink_ && !done && h_.code->choices() > 0) {
+          using part = beam_ray::remainder;
+          first = shrink_to_part(
+              t, rays,
+              [](const part& p) {
+                return std::pair{p.from, p.first_end};
+              },
+              shrink_->first, first_tape);
+          rest = shrink_to_part(
+              t, rays,
+              [](const part& p) {
+                return std::pair{p.first_end, p.to};
+              },
+              shrink_->rest, rest_tape);
+        }
+      leaf(t, *first, *rest);
       return;
     }
     const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
@@ -288,24 +306,26 @@ private:
       if (q.i0 < q.i1 && q.j0 < q.j1) descend(q, s, step, level + 1, leaf);
   }
 
-  /// The surface for the first pieces of the pixels of leaf tile t, where
-  /// its front stalled (the surface the tile could not exclude is there):
-  /// h's tape shrunk to the chunk they span, by one inclusion over it that
-  /// records, or h if nothing is decided there. The chunk starts where
-  /// rest() starts the pixels, at their fronts rounded down to a ray
-  /// parameter, which may be a hair shallower than the front.
-  const H* shrink_first_pieces(const pixel_tile& t, const tile_rays& rays, tape_ref& shrunk) {
+  /// The surface for one part of the searches of the pixels of leaf tile
+  /// t, the ray parameters [part(rest).first, part(rest).second] of each
+  /// pixel's rest(): h's tape shrunk to the chunk of the tile's frustum they
+  /// span, by one inclusion over it that records, into `into`; or h if
+  /// nothing is decided there. The chunk starts where rest() starts the
+  /// pixels, at their fronts rounded down to a ray parameter, which may be
+  /// a hair shallower than the front.
+  template <class Part>
+  const H* shrink_to_part(const pixel_tile& t, const tile_rays& rays, Part part, tape& into,
+                          tape_ref& shrunk) {
     double lo = inf, hi = -inf;
     int searching = 0;
     for (int j = t.j0; j < t.j1; ++j)
       for (int i = t.i0; i < t.i1; ++i) {
         const beam_ray& r = ray(i, j);
-        if (!r.active()) continue;
-        const beam_ray::remainder rest = r.rest();
-        if (rest.empty()) continue;
+        if (!r.active() || r.rest().empty()) continue;
+        const auto [from, to] = part(r.rest());
         ++searching;
-        lo = std::min(lo, rounding::outward::down(rest.from * r.forward.lower()));
-        hi = std::max(hi, rounding::outward::up(rest.first_end * r.forward.upper()));
+        lo = std::min(lo, rounding::outward::down(from * r.forward.lower()));
+        hi = std::max(hi, rounding::outward::up(to * r.forward.upper()));
       }
     if (!(lo <= hi)) return &h_;
     // Its cost is the searching pixels' share, as every tile inclusion's is.
@@ -319,8 +339,8 @@ private:
     if (!p) return &h_;
     (void)(*h_.code)((*p)[0], (*p)[1], (*p)[2], shrink_->record);
     if (shrink_->record.decided == 0) return &h_;
-    h_.code->shrink(shrink_->record, shrink_->first, shrink_->scratch);
-    shrunk = {&shrink_->first, h_.pieces};
+    h_.code->shrink(shrink_->record, into, shrink_->scratch);
+    shrunk = {&into, h_.pieces};
     return &shrunk;
   }
 
