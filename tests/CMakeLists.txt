@@ -36,7 +36,7 @@ set(rangecast_test_files
   roots_stats_test           1
   roots_sphere_test          2
   surfaces_test              1
-  expression_parse_test      1
+  expression_parse_test      5
   expression_fuzz_test       3
   expression_eval_test       1
   expression_render_test     1

@@ -1,8 +1,9 @@
 // Fuzzing rangecast/expression.hpp: random byte strings, random token soup,
-// and random mutations of valid equations. Every input either parses or
-// throws parse_error (a std::invalid_argument) whose column lies in the
-// text; whatever parses evaluates on every number type without a NaN bound,
-// and to_string reads back as the same tape. Run under the sanitizers too.
+// and random mutations of valid equations and models. Every input either
+// parses or throws parse_error (a std::invalid_argument) whose line and
+// column lie in the text; whatever parses evaluates on every number type
+// without a NaN bound, and to_string reads back as the same tape. Run under
+// the sanitizers too.
 #include "catch.hpp"
 
 #include <rangecast/affine.hpp>
@@ -77,12 +78,23 @@ void check(const std::string& input, outcome& out) {
   } catch (const parse_error& ex) {
     ++out.refused;
     const std::string message = ex.what();
-    const std::string tail = " at column " + std::to_string(ex.column());
+    // Text of several lines is told the line too.
+    const bool lines = input.find('\n') != std::string::npos;
+    const std::string tail = (lines ? " at line " + std::to_string(ex.line()) + ", column "
+                                    : std::string(" at column ")) +
+                             std::to_string(ex.column());
     if (message.size() <= tail.size() ||
         message.compare(message.size() - tail.size(), tail.size(), tail) != 0)
-      out.fail(input, "message does not end in its column: " + message);
-    if (ex.column() < 1 || ex.column() > input.size() + 1)
-      out.fail(input, "column outside the text: " + message);
+      out.fail(input, "message does not end in its line and column: " + message);
+    // The line is one of the text's, the column in it or just past its end.
+    std::vector<std::size_t> starts{0};
+    for (std::size_t p = 0; p < input.size(); ++p)
+      if (input[p] == '\n') starts.push_back(p + 1);
+    const std::size_t line = ex.line();
+    const bool in_text = line >= 1 && line <= starts.size() && ex.column() >= 1 &&
+                         ex.column() <= (line < starts.size() ? starts[line] - 1 : input.size()) -
+                                            starts[line - 1] + 1;
+    if (!in_text) out.fail(input, "line or column outside the text: " + message);
   } catch (const std::exception& ex) {
     out.fail(input, std::string("threw something else: ") + ex.what());
   }
@@ -96,9 +108,10 @@ void report(const char* what, const outcome& out) {
 
 /// Pieces of the grammar, for soup and for insertions.
 const std::vector<std::string_view> pieces{
-    "x",    "y",    "z",    "e",    "pi",   "1",    "2",    "0.5",  ".5",    "1e3",   "e-2", "3",
-    "+",    "-",    "*",    "/",    "^",    "^2",   "^-1",  "(",    ")",     ",",     " ",   "sqr(",
-    "sin(", "cos(", "exp(", "log(", "abs(", "min(", "max(", "pow(", "sqrt(", "1e308", "0",   "xyz"};
+    "x",     "y",    "z",    "e",    "pi",   "1",    "2",    "0.5",  ".5",   "1e3",  "e-2",
+    "3",     "+",    "-",    "*",    "/",    "^",    "^2",   "^-1",  "(",    ")",    ",",
+    " ",     "sqr(", "sin(", "cos(", "exp(", "log(", "abs(", "min(", "max(", "pow(", "sqrt(",
+    "1e308", "0",    "xyz",  "a",    "b",    "=",    "a = ", "b = ", ";",    "\n",   "# c\n"};
 
 std::vector<std::string> seeds() {
   std::vector<std::string> out;
@@ -108,6 +121,8 @@ std::vector<std::string> seeds() {
   out.emplace_back("min(x^2 + y^2 + z^2 - 1, max(abs(x) - 0.5, abs(y) - 2, abs(z) - 0.5))");
   out.emplace_back("sqrt(x^2 + y^2)exp(-z) - pow(x, 3)/log(2 + z^2)");
   out.emplace_back("(x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3"); // fractions, the heart
+  out.emplace_back("# a model\nr = x^2 + y^2\ns = min(r,\n  z^2) # shared\n"
+                   "max(r + z^2 - 1, 0.25 - s\n  + 0.5)\n");
   return out;
 }
 
@@ -145,19 +160,20 @@ std::string mutate(std::string s, rng& g) {
 
 } // namespace
 
-TEST_CASE("random bytes parse or are refused with a column", "[expression][fuzz]") {
+TEST_CASE("random bytes parse or are refused with a line and column", "[expression][fuzz]") {
   rng g(1);
   outcome out;
   for (int k = 0; k < 20000; ++k) {
     std::string s(std::size_t(g.below(24)), '\0');
+    static constexpr std::string_view alphabet = "xyz0123456789.e+-*/^(), ;=#\na";
     for (char& c : s)
-      c = char(g.coin(0.5) ? g.below(256) : "xyz0123456789.e+-*/^(), "[g.below(24)]);
+      c = char(g.coin(0.5) ? g.below(256) : alphabet[std::size_t(g.below(int(alphabet.size())))]);
     check(s, out);
   }
   report("random bytes", out);
 }
 
-TEST_CASE("random token soup parses or is refused with a column", "[expression][fuzz]") {
+TEST_CASE("random token soup parses or is refused with a line and column", "[expression][fuzz]") {
   rng g(2);
   outcome out;
   for (int k = 0; k < 30000; ++k) {
@@ -170,7 +186,8 @@ TEST_CASE("random token soup parses or is refused with a column", "[expression][
   CHECK(out.parsed > 1000); // not only refusals: the parsed side is checked too
 }
 
-TEST_CASE("mutated equations parse or are refused with a column", "[expression][fuzz]") {
+TEST_CASE("mutated equations and models parse or are refused with a line and column",
+          "[expression][fuzz]") {
   rng g(3);
   outcome out;
   const std::vector<std::string> valid = seeds();

@@ -15,10 +15,12 @@
 #include <rangecast/surfaces.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -359,7 +361,7 @@ TEST_CASE("every error names the problem and its column", "[expression][errors]"
       {"1.5.5", "expected an operator before '.5' at column 4"},
       {"1e999 + x", "number '1e999' is out of range at column 1"},
       {"1e-999", "number '1e-999' is out of range at column 1"},
-      {"x # y", "unexpected character '#' at column 3"},
+      {"x $ y", "unexpected character '$' at column 3"},
       {"x \x01", "unexpected byte 0x01 at column 3"},
       {"x \xc3\xa9", "unexpected byte 0xc3 at column 3"},
       {"x + 1/0", "'1/0' is not finite at column 5"},
@@ -382,20 +384,195 @@ TEST_CASE("every error names the problem and its column", "[expression][errors]"
   }
 }
 
-TEST_CASE("nesting is bounded, length is not", "[expression][limits]") {
-  const auto nested = [](int depth) {
-    return std::string(std::size_t(depth), '(') + "x" + std::string(std::size_t(depth), ')');
-  };
-  CHECK(at(nested(200), 3, 0, 0) == 3);
-  CHECK(error_of(nested(201)) == "nesting deeper than 200 levels at column 201");
-  CHECK(error_of(nested(100000)).find("nesting deeper than 200 levels") == 0);
-  CHECK(error_of(std::string(100000, '-') + "x").find("nesting deeper") == 0);
-  CHECK(error_of(std::string(100000, 'x') + "^").find("expected an expression after '^'") == 0);
-  std::string chain = "2";
-  for (int k = 0; k < 300; ++k)
-    chain += "^1";
-  CHECK(error_of(chain).find("nesting deeper") == 0);
+namespace {
 
+/// s n times (by doubling: ten million copies are quick at -O0 too).
+std::string repeated(std::string_view s, int n) {
+  const std::size_t size = s.size() * std::size_t(n);
+  std::string out(s);
+  while (out.size() < size)
+    out += out;
+  out.resize(size);
+  return out;
+}
+
+/// Text nested `depth` levels deep in each of the ways the grammar nests:
+/// its tape's length, and its value at x = at.
+struct nesting_kind {
+  const char* name;
+  std::string (*text)(int depth);
+  int (*operations)(int depth);
+  double at;
+  double (*value)(int depth);
+};
+const nesting_kind nesting_kinds[] = {
+    {"parentheses", [](int d) { return repeated("(", d) + "x" + repeated(")", d); },
+     [](int) { return 0; }, 3, [](int) { return 3.0; }},
+    {"signs", [](int d) { return repeated("-", d) + "x"; }, [](int d) { return d; }, 3,
+     [](int d) { return d % 2 ? -3.0 : 3.0; }},
+    // Two levels a sign: the sign and its parentheses.
+    {"signs in parentheses",
+     [](int d) { return repeated("-(", d / 2) + "x" + repeated(")", d / 2); },
+     [](int d) { return d / 2; }, 3, [](int d) { return d / 2 % 2 ? -3.0 : 3.0; }},
+    {"calls", [](int d) { return repeated("sin(", d) + "x" + repeated(")", d); },
+     [](int d) { return d; }, 0.5,
+     [](int d) {
+       double v = 0.5;
+       for (int k = 0; k < d; ++k)
+         v = std::sin(v);
+       return v;
+     }},
+    {"sums in parentheses", [](int d) { return repeated("x + (", d) + "x" + repeated(")", d); },
+     [](int d) { return d; }, 1, [](int d) { return d + 1.0; }},
+    // 1^1^...^1 folds to 1: the tape is pow(x, 1).
+    {"exponents", [](int d) { return "x" + repeated("^1", d); }, [](int) { return 1; }, 3,
+     [](int) { return 3.0; }},
+};
+
+/// The best of three times to parse text, in seconds.
+double parse_seconds(const std::string& text) {
+  double best = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const expression e = parse(text);
+    const std::chrono::duration<double> t = std::chrono::steady_clock::now() - start;
+    best = std::min(best, t.count());
+  }
+  return best;
+}
+
+} // namespace
+
+TEST_CASE("named subexpressions make a model a DAG in text", "[expression][names]") {
+  // The issue's example is the tree written out, with r computed once.
+  const expression h = parse("r = x^2 + y^2; max(r + z^2 - 1, 0.25 - r)");
+  const expression tree = parse("max(x^2 + y^2 + z^2 - 1, 0.25 - (x^2 + y^2))");
+  CHECK(to_string(h) == to_string(tree));
+  CHECK(h.operations() == tree.operations());
+  CHECK(same_results(h, tree, 0.3, -0.6, 1.1));
+  CHECK(h(0.5, 0.5, 0.0) == 0.25 - 0.5);
+
+  // A model file: comments, blank lines, a call over two lines; the README's
+  // drilled sphere.
+  const expression drilled = parse("# a sphere drilled along its axes\n"
+                                   "ball = x^2 + y^2 + z^2 - 1   # radius 1\n"
+                                   "\n"
+                                   "drill = min(y^2 + z^2, z^2 + x^2,\n"
+                                   "            x^2 + y^2)\n"
+                                   "max(ball, 0.25 - drill)\n");
+  const expression written_out =
+      parse("max(x^2 + y^2 + z^2 - 1, 0.25 - min(y^2 + z^2, z^2 + x^2, x^2 + y^2))");
+  CHECK(to_string(drilled) == to_string(written_out));
+  CHECK(drilled.operations() == written_out.operations());
+  CHECK(same_results(drilled, written_out, 0.2, 0.1, -0.3));
+
+  // A line break ends a statement, but not where the line ends with an
+  // operator or the next begins with one, nor inside parentheses.
+  CHECK(to_string(parse("a = x\n  + y\na")) == "x + y");
+  CHECK(to_string(parse("a = x -\n  y\na")) == "x - y");
+  CHECK(to_string(parse("a = x\n* 2\n  ^3\na")) == "8*x");
+  CHECK(to_string(parse("a = (x\n)\n(a)")) == "x");
+  CHECK(to_string(parse("x^2 + y^2\n  - 1")) == "x^2 + y^2 - 1");
+  // ';' ends one too; empty statements are nothing.
+  CHECK(to_string(parse("; a = x;; b = a y;\n;b;")) == "x*y");
+
+  // A name is a word, whole: letters, digits and '_', not a run of x, y and
+  // z; it multiplies as a factor does, its value is a constant if its
+  // definition is (k*k*x is 4*x), and an unused one costs nothing.
+  CHECK(parse("x2 = x^2; _r = x2 + 1; 2x2 _r")(3.0, 0.0, 0.0) == 2 * 9 * 10);
+  CHECK(parse("r = x + 1; r(r - 1)")(2.0, 0.0, 0.0) == 6);
+  CHECK(to_string(parse("k = 2; k*k*x")) == "4*x");
+  CHECK(parse("unused = sin(x); y").operations() == 0);
+  CHECK(parse("xa = 3; xa z")(0.0, 0.0, 2.0) == 6); // xa: not a run of x, y and z
+}
+
+TEST_CASE("errors in definitions, with line and column", "[expression][names][errors]") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"x = 1; x", "'x' cannot be defined: x, y and z are the variables at column 1"},
+      {"xy = 1; xy", "'xy' cannot be defined: x, y and z are the variables at column 1"},
+      {"pi = 3; pi", "'pi' cannot be defined: it is a constant at column 1"},
+      {"e = 3; e", "'e' cannot be defined: it is a constant at column 1"},
+      {"sin = 3; x", "'sin' cannot be defined: it is a function at column 1"},
+      {"r = x\nr = y\nr", "'r' is defined already (at line 1, column 1) at line 2, column 1"},
+      {"r = r + 1; r", "'r' is used in its own definition at column 5"},
+      {"a = 2b\nb = 1\na", "'b' is used before its definition (at line 2, column 1) at line 1, "
+                           "column 6"},
+      {"a = x;", "expected the equation after the definitions at column 7"},
+      {"a = x\n# no equation\n", "expected the equation after the definitions at line 3, column 1"},
+      {"a = x; b", "unknown name 'b' (the variables are x, y and z) at column 8"},
+      {"a = ; a", "expected an expression after '=' at column 3"},
+      {"x + y = 2", "unexpected '=' (a definition is a statement of its own: r = ...) at column 7"},
+      {"x\n(y)", "only the last statement is the equation: the others define names (r = ...) at "
+                 "line 1, column 1"},
+      {"r = x\ny\nr", "only the last statement is the equation: the others define names (r = ...) "
+                      "at line 2, column 1"},
+      {"r = (x +\n y", "unbalanced '(' at line 1, column 5"},
+      {"a = 1\n  sqrt(-a)", "'sqrt(-a)' is not a number at line 2, column 3"},
+      {"a = 1\n\n  a 2", "expected an operator before '2' at line 3, column 5"},
+      {"x # a comment\n # and another\n ) ", "unbalanced ')' at line 3, column 2"},
+  };
+  for (const auto& [text, message] : cases) {
+    INFO("[" << text << "]");
+    CHECK(error_of(text) == message);
+  }
+  try {
+    parse("r = x\n  r +");
+    FAIL("no exception");
+  } catch (const parse_error& e) {
+    CHECK(e.line() == 2);
+    CHECK(e.column() == 5);
+  }
+  try {
+    parse("x + y +");
+    FAIL("no exception");
+  } catch (const parse_error& e) {
+    CHECK(e.line() == 1); // text of one line
+    CHECK(e.column() == 7);
+  }
+}
+
+TEST_CASE("a model nests as deep as it likes: no stack is used up", "[expression][limits]") {
+  // Each level of a recursive parser would take several frames of the
+  // thread's stack (hundreds of bytes each in the sanitize build at -O0): at
+  // 20,000 levels more than a thread's 8 MiB, at 100,000, the limit, far
+  // more. The parser keeps its frames on the heap, so all of these parse,
+  // to the tape they mean.
+  for (const nesting_kind& kind : nesting_kinds) {
+    INFO(kind.name << ", 20001 levels");
+    const expression e = parse(kind.text(20001));
+    CHECK(e.operations() == std::size_t(kind.operations(20001)));
+    CHECK(e(kind.at, 0.0, 0.0) == kind.value(20001));
+  }
+  CHECK(parse(nesting_kinds[0].text(100000))(3.0, 0.0, 0.0) == 3);
+}
+
+TEST_CASE("parsing time grows linearly with the nesting", "[expression][limits]") {
+  // 8 times the levels: a parser linear in them takes about 8 times as
+  // long, a quadratic one 64 times. The bound is generous for noise.
+  for (const nesting_kind& kind : nesting_kinds) {
+    INFO(kind.name);
+    const double shallow = parse_seconds(kind.text(1500));
+    const double deep = parse_seconds(kind.text(12000));
+    CHECK(deep < 24 * shallow);
+  }
+}
+
+TEST_CASE("hostile text gets an error, never a crash", "[expression][limits]") {
+  // Ten million levels: refused at the limit, before the memory they would
+  // take; and for their length where they are longer than 16 MiB.
+  CHECK(error_of(repeated("(", 10000000)) == "nesting deeper than 100000 levels at column 100001");
+  CHECK(error_of(repeated("-", 10000000) + "x") ==
+        "nesting deeper than 100000 levels at column 100001");
+  CHECK(error_of(repeated("sin(", 10000000) + "x") == "an equation longer than 16 MiB at column 1");
+  CHECK(error_of(std::string(100000, 'x') + "^").find("expected an expression after '^'") == 0);
+  // 100 MB, and a byte over the limit, are refused before they are read.
+  CHECK(error_of(std::string(100000000, '(')) == "an equation longer than 16 MiB at column 1");
+  CHECK(error_of(std::string((std::size_t(1) << 24) + 1, ' ')) ==
+        "an equation longer than 16 MiB at column 1");
+  CHECK(parse("x #" + std::string((std::size_t(1) << 24) - 3, ' '))(2.0, 0.0, 0.0) == 2);
+}
+
+TEST_CASE("long sums and products are deep trees, and parse", "[expression][limits]") {
   // A long sum is a deep tree but no deep recursion: it parses, prints and runs.
   std::string sum = "x";
   for (int k = 0; k < 100000; ++k)

@@ -7,11 +7,13 @@
 //     frame f = render<reduced_affine<>>(h, scene);    // like a lambda
 //
 // Grammar, loosest first; binary operators associate to the left but for ^:
+//   model    := (name '=' sum end)* sum end?            definitions, then h
+//   end      := ';' | a line break outside parentheses (see below)
 //   sum      := product (('+' | '-') product)*
 //   product  := unary (('*' | '/') unary | power)*      the second: implicit multiplication
 //   unary    := ('-' | '+') unary | power               so -x^2 is -(x^2)
 //   power    := primary ('^' unary)?                    so 2^3^2 is 2^9
-//   primary  := number | x | y | z | pi | e | '(' sum ')'
+//   primary  := number | x | y | z | pi | e | name | '(' sum ')'
 //             | sqr sqrt exp log sin cos abs '(' sum ')'
 //             | min max '(' sum (',' sum)+ ')' | pow '(' sum ',' sum ')'
 // Numbers are decimal or scientific (2, .5, 5., 1.5e-3, 2E+3). A number's
@@ -30,8 +32,20 @@
 // (9/4)*y^2, (1/2)*x, (9/4)*(y + 1) and (-9/80)*z. After any other division
 // (x/2y, pi/2x, 1/2^3x, 9/-4y, 9/4/2y, 2*1/2x, 9/4 y/2x) a factor is refused
 // as ambiguous: which of x/(2y) and (x/2)y is meant, the text does not say.
+// A model is a DAG written as text: `name = sum` defines a name for its
+// value, computed once, which the statements after it use as a factor
+// (r = x^2 + y^2; max(r + z^2 - 1, 0.25 - r)); the last statement is h. A
+// name is a word of letters, digits and '_' that is no function, not pi or
+// e, and not a run of x, y and z (those are products); it is defined once,
+// before its use. Statements end at ';' or at a line break, unless the
+// break is inside parentheses, or the line ends with an operator, or the
+// next line starts with one (+ - * / ^): a long sum may break before or
+// after its signs, while a factor on the next line is never multiplied in.
+// '#' starts a comment, to the end of the line. Nesting takes no stack (the
+// parser's own is on the heap) up to 100,000 levels; text is at most 16 MiB.
 // Anything else throws parse_error, a std::invalid_argument whose message
-// names the problem and its 1-based column, counted in bytes.
+// names the problem and its 1-based column, counted in bytes, and its line
+// if the text has several.
 //
 // The tape (tape.hpp, which also shrinks it per region): SSA instructions
 // (operation, operands, constant), run by one loop over a slot array of the
@@ -62,6 +76,7 @@
 #include <limits>
 #include <new>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -75,21 +90,28 @@
 
 namespace rangecast {
 
-/// What parse() throws for text that is not an equation: the message is the
-/// problem, then " at column N" (1-based, in bytes); column() is N.
+/// What parse() throws for text that is not a model: the message is the
+/// problem, then " at column N" (1-based, in bytes) for text of one line,
+/// " at line L, column N" for text of several.
 class parse_error : public std::invalid_argument {
 public:
   parse_error(const std::string& problem, std::size_t column)
-      : std::invalid_argument(problem + " at column " + std::to_string(column)), column_(column) {}
+      : std::invalid_argument(problem + " at column " + std::to_string(column)), line_(1),
+        column_(column) {}
+  parse_error(const std::string& problem, std::size_t line, std::size_t column)
+      : std::invalid_argument(problem + " at line " + std::to_string(line) + ", column " +
+                              std::to_string(column)),
+        line_(line), column_(column) {}
+  std::size_t line() const noexcept { return line_; }
   std::size_t column() const noexcept { return column_; }
 
 private:
-  std::size_t column_;
+  std::size_t line_, column_;
 };
 
 namespace detail {
 
-class equation_parser;
+class tape_builder;
 
 } // namespace detail
 
@@ -118,7 +140,7 @@ public:
   friend std::string to_string(const expression& e);
 
 private:
-  friend class detail::equation_parser;
+  friend class detail::tape_builder;
   expression(std::vector<detail::tape_node> nodes, std::uint32_t root);
 
   std::vector<detail::tape_node> nodes_; // SSA: x, y, z, then each value once
@@ -126,8 +148,9 @@ private:
   rangecast::tape tape_;
 };
 
-/// Parses an equation in x, y and z (grammar above). Throws parse_error (a
-/// std::invalid_argument) naming the problem and its column.
+/// Parses an equation in x, y and z, with its definitions (grammar above).
+/// Throws parse_error (a std::invalid_argument) naming the problem and
+/// where it is.
 inline expression parse(std::string_view equation);
 
 // ---- implementation ----
@@ -169,59 +192,41 @@ inline std::string shortest(double c) {
   return std::string(text, ec == std::errc{} ? end : text);
 }
 
-/// Reads an equation into SSA nodes: a recursive descent over the grammar
-/// at the top of this file, with constant folding and common subexpressions
-/// shared as each operation is made.
-class equation_parser {
-public:
-  explicit equation_parser(std::string_view text) : text_(text) {
+/// A byte offset in text as its 1-based line and column (in bytes).
+struct text_position {
+  std::size_t line, column;
+};
+inline text_position position_of(std::string_view text, std::size_t offset) {
+  text_position p{1, offset + 1};
+  for (std::size_t k = 0; k < offset; ++k) {
+    if (text[k] == '\n') {
+      ++p.line;
+      p.column = offset - k;
+    }
+  }
+  return p;
+}
+
+/// The SSA nodes of a tape as its text is read, with constants folded and
+/// repeated operations shared as each one is made.
+class tape_builder {
+protected:
+  /// Node indices are 32 bits, and memory grows with the text (some 100
+  /// bytes a byte at worst): 16 MiB holds 100 times Fidget's largest model.
+  static constexpr std::size_t max_length = std::size_t(1) << 24;
+
+  /// Errors in text with lines (`say_line`) give line and column, else the
+  /// column only.
+  tape_builder(std::string_view text, bool say_line) : text_(text), say_line_(say_line) {
     for (int v = 0; v < 3; ++v)
       nodes_.push_back({tape_op::variable, 0, 0, v, 0.0});
   }
 
-  expression parse() {
-    // Node indices are 32 bits; an equation makes fewer nodes than bytes.
-    if (text_.size() > max_length)
-      throw parse_error(concat("an equation longer than ", std::to_string(max_length), " bytes"),
-                        1);
-    advance();
-    value v = sum();
-    if (token_.kind == token_kind::close) throw parse_error("unbalanced ')'", column(token_));
-    if (token_.kind == token_kind::comma) throw parse_error("unexpected ','", column(token_));
-    return expression(std::move(nodes_), as_node(v));
-  }
-
-private:
-  static constexpr std::size_t max_length = std::size_t(1) << 28;
-  static constexpr int max_depth = 200;
-
-  enum class token_kind {
-    end,
-    number,
-    constant, ///< pi or e
-    variable,
-    function,
-    plus,
-    minus,
-    times,
-    divide,
-    caret,
-    open,
-    close,
-    comma
-  };
-  struct token {
-    token_kind kind = token_kind::end;
-    std::size_t begin = 0, end = 0; ///< the text, as byte offsets
-    double number = 0;              ///< a number's value, or pi's or e's
-    int variable = 0;
-    const tape_function* function = nullptr;
-  };
-  /// How a value was written, for the numeric fractions of product(): a
-  /// number literal, one behind unary signs (-9), or anything else (9^2,
-  /// (9), 2*3, pi, x).
+  /// How a value was written, for the numeric fractions of the equation
+  /// syntax: a number literal, one behind unary signs (-9), or anything else
+  /// (9^2, (9), 2*3, pi, x, a name).
   enum class spelling : std::uint8_t { other, literal, signed_literal };
-  /// A parsed operand: a constant, or a node. [begin, end) is its text.
+  /// A value read: a constant, or a node. [begin, end) is its text.
   struct value {
     bool is_constant;
     double c;
@@ -230,298 +235,32 @@ private:
     spelling written = spelling::other;
   };
 
-  static std::size_t column(const token& t) { return t.begin + 1; }
-  std::string_view text_of(const token& t) const { return text_.substr(t.begin, t.end - t.begin); }
-  std::string quoted(const token& t) const { return concat("'", text_of(t), "'"); }
-
-  // ---- lexing ----
-
-  static bool is_letter(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  /// The error `problem` at byte `offset` of the text.
+  parse_error error(const std::string& problem, std::size_t offset) const {
+    const text_position p = position_of(text_, offset);
+    return say_line_ ? parse_error(problem, p.line, p.column) : parse_error(problem, p.column);
   }
-  static bool is_digit(char c) { return c >= '0' && c <= '9'; }
-  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-  /// Reads the next token into token_, keeping the last one in previous_.
-  void advance() {
-    previous_ = token_;
-    std::size_t p = token_.end;
-    while (p < text_.size() && is_space(text_[p]))
-      ++p;
-    token_ = token{};
-    token_.begin = p;
-    if (p == text_.size()) {
-      token_.end = p;
-      return;
-    }
-    if (p < variables_end_) return variable(p); // inside a run such as xyz
-    const char c = text_[p];
-    if (is_digit(c) || (c == '.' && p + 1 < text_.size() && is_digit(text_[p + 1])))
-      return number(p);
-    if (is_letter(c)) return name(p);
-    static constexpr std::string_view symbols = "+-*/^(),";
-    static constexpr token_kind kinds[] = {token_kind::plus,   token_kind::minus, token_kind::times,
-                                           token_kind::divide, token_kind::caret, token_kind::open,
-                                           token_kind::close,  token_kind::comma};
-    const std::size_t k = symbols.find(c);
-    if (k == std::string_view::npos) {
-      const auto byte = static_cast<unsigned char>(c);
-      if (byte >= 0x20 && byte < 0x7f)
-        throw parse_error(concat("unexpected character '", c, "'"), p + 1);
-      static constexpr char hex[] = "0123456789abcdef";
-      throw parse_error(concat("unexpected byte 0x", hex[byte >> 4], hex[byte & 15]), p + 1);
-    }
-    token_.kind = kinds[k];
-    token_.end = p + 1;
+  /// Where byte `offset` is, as an error says it.
+  std::string where(std::size_t offset) const {
+    const text_position p = position_of(text_, offset);
+    return say_line_
+               ? concat("line ", std::to_string(p.line), ", column ", std::to_string(p.column))
+               : concat("column ", std::to_string(p.column));
   }
 
-  /// digits [. digits] [(e | E) [+-] digits], or . digits [...]; an e not
-  /// followed by digits, signed or not, is the constant e (2e-x is 2*e - x).
-  void number(std::size_t p) {
-    std::size_t q = p;
-    while (q < text_.size() && is_digit(text_[q]))
-      ++q;
-    if (q < text_.size() && text_[q] == '.') {
-      ++q;
-      while (q < text_.size() && is_digit(text_[q]))
-        ++q;
-    }
-    if (q < text_.size() && (text_[q] == 'e' || text_[q] == 'E')) {
-      std::size_t r = q + 1;
-      if (r < text_.size() && (text_[r] == '+' || text_[r] == '-')) ++r;
-      if (r < text_.size() && is_digit(text_[r])) {
-        while (r < text_.size() && is_digit(text_[r]))
-          ++r;
-        q = r;
-      }
-    }
-    token_.kind = token_kind::number;
-    token_.end = q;
-    const auto [end, ec] = std::from_chars(text_.data() + p, text_.data() + q, token_.number);
-    if (ec != std::errc{} || end != text_.data() + q || !std::isfinite(token_.number))
-      throw parse_error(concat("number ", quoted(token_), " is out of range"), column(token_));
+  /// The offset of the line break at or after p, or the text's end.
+  std::size_t end_of_line(std::size_t p) const {
+    const std::size_t q = text_.find('\n', p);
+    return q == std::string_view::npos ? text_.size() : q;
   }
 
-  /// A variable, a constant or a function; a run of x, y and z is read one
-  /// letter at a time (xyz is x*y*z).
-  void name(std::size_t p) {
-    std::size_t q = p;
-    while (q < text_.size() && (is_letter(text_[q]) || is_digit(text_[q])))
-      ++q;
-    const std::string_view word = text_.substr(p, q - p);
-    token_.end = q;
-    for (const tape_function& f : tape_functions) {
-      if (f.name == word) {
-        token_.kind = token_kind::function;
-        token_.function = &f;
-        return;
-      }
-    }
-    if (word == "pi" || word == "e") {
-      token_.kind = token_kind::constant;
-      token_.number = word == "pi" ? std::numbers::pi : std::numbers::e;
-      return;
-    }
-    if (word.find_first_not_of("xyz") == std::string_view::npos) {
-      variables_end_ = q;
-      return variable(p);
-    }
-    std::size_t after = q;
-    while (after < text_.size() && is_space(text_[after]))
-      ++after;
-    if (after < text_.size() && text_[after] == '(')
-      throw parse_error(concat("unknown function ", quoted(token_)), column(token_));
-    throw parse_error(concat("unknown name ", quoted(token_), " (the variables are x, y and z)"),
-                      column(token_));
+  void check_length(const char* what) const {
+    if (text_.size() > max_length)
+      throw error(concat(what, " longer than ", std::to_string(max_length >> 20), " MiB"), 0);
   }
 
-  void variable(std::size_t p) {
-    token_.kind = token_kind::variable;
-    token_.variable = text_[p] - 'x';
-    token_.end = p + 1;
-  }
-
-  // ---- the grammar ----
-
-  /// Counts nesting, so that no input can exhaust the stack.
-  struct nesting {
-    explicit nesting(equation_parser& p) : p(p) {
-      if (++p.depth_ > max_depth)
-        throw parse_error(concat("nesting deeper than ", std::to_string(max_depth), " levels"),
-                          column(p.token_));
-    }
-    ~nesting() { --p.depth_; }
-    nesting(const nesting&) = delete;
-    nesting& operator=(const nesting&) = delete;
-    equation_parser& p;
-  };
-
-  static bool starts_factor(token_kind k) {
-    return k == token_kind::constant || k == token_kind::variable || k == token_kind::function ||
-           k == token_kind::open;
-  }
-
-  value sum() {
-    value v = product();
-    while (token_.kind == token_kind::plus || token_.kind == token_kind::minus) {
-      const token op = token_;
-      advance();
-      const value w = product();
-      v = binary(op.kind == token_kind::plus ? tape_op::add : tape_op::sub, v, w);
-    }
-    return v;
-  }
-
-  value product() {
-    value v = unary();
-    bool after_ambiguous_division = false; // one no factor may follow
-    for (;;) {
-      if (token_.kind == token_kind::times || token_.kind == token_kind::divide) {
-        const bool divide = token_.kind == token_kind::divide;
-        advance();
-        const value w = unary();
-        // A numeric fraction (9/4, -9/80) is a coefficient: a factor may
-        // follow it. v is still as written only if it is the product's
-        // first operand (binary() makes every result spelling::other).
-        const bool numeric_fraction =
-            divide && v.written != spelling::other && w.written == spelling::literal;
-        v = binary(divide ? tape_op::div : tape_op::mul, v, w);
-        after_ambiguous_division = divide && !numeric_fraction;
-      } else if (starts_factor(token_.kind)) {
-        // Implicit multiplication.
-        if (after_ambiguous_division)
-          throw parse_error("a factor right after a division is ambiguous (write a/(b*c) or "
-                            "a/b*c)",
-                            column(token_));
-        const value w = power();
-        v = binary(tape_op::mul, v, w);
-      } else if (token_.kind == token_kind::number) {
-        throw parse_error(concat("expected an operator before ", quoted(token_)), column(token_));
-      } else {
-        return v;
-      }
-    }
-  }
-
-  value unary() {
-    if (token_.kind != token_kind::minus && token_.kind != token_kind::plus) return power();
-    const token op = token_;
-    const nesting guard(*this);
-    advance();
-    value v = unary();
-    const spelling written =
-        v.written == spelling::other ? spelling::other : spelling::signed_literal;
-    if (op.kind == token_kind::minus) v = apply(tape_op::neg, v, 0, op.begin, v.end);
-    v.begin = op.begin;
-    v.written = written;
-    return v;
-  }
-
-  value power() {
-    value base = primary();
-    if (token_.kind != token_kind::caret) return base;
-    const token caret = token_;
-    const nesting guard(*this);
-    advance();
-    const value e = unary();
-    const bool base_is_e = text_.substr(base.begin, base.end - base.begin) == "e";
-    return raise(base, e, "'^'", column(caret), base_is_e ? " (for e^x write exp(x))" : "",
-                 base.begin, e.end);
-  }
-
-  value primary() {
-    const token t = token_;
-    switch (t.kind) {
-    case token_kind::number:
-      advance();
-      return {true, t.number, 0, t.begin, t.end, spelling::literal};
-    case token_kind::constant:
-      advance();
-      return {true, t.number, 0, t.begin, t.end};
-    case token_kind::variable:
-      advance();
-      return {false, 0.0, std::uint32_t(t.variable), t.begin, t.end};
-    case token_kind::open: {
-      const nesting guard(*this);
-      advance();
-      value v = sum();
-      close(t);
-      v.begin = t.begin;
-      v.end = previous_.end;
-      v.written = spelling::other; // (9)/4 x is no numeric fraction
-      return v;
-    }
-    case token_kind::function:
-      return call(t);
-    default:
-      break;
-    }
-    if (previous_.end > 0) // after an operator, '(' or ','
-      throw parse_error(concat("expected an expression after ", quoted(previous_)),
-                        column(previous_));
-    if (t.kind == token_kind::close) throw parse_error("unbalanced ')'", column(t));
-    throw parse_error("expected an expression", column(t));
-  }
-
-  /// Consumes the ')' that closes `open`.
-  void close(const token& open) {
-    if (token_.kind != token_kind::close) throw parse_error("unbalanced '('", column(open));
-    advance();
-  }
-
-  value call(const token& name) {
-    const tape_function& f = *name.function;
-    advance();
-    if (token_.kind != token_kind::open)
-      throw parse_error(concat("expected '(' after ", quoted(name)), column(name));
-    const token open = token_;
-    const nesting guard(*this);
-    advance();
-    std::vector<value> args{sum()};
-    while (token_.kind == token_kind::comma) {
-      advance();
-      args.push_back(sum());
-    }
-    close(open);
-    const int count = int(args.size());
-    const bool variadic = f.op == tape_op::min || f.op == tape_op::max;
-    if (variadic ? count < f.arguments : count != f.arguments)
-      throw parse_error(concat(quoted(name), " takes ", std::to_string(f.arguments),
-                               variadic           ? " or more arguments"
-                               : f.arguments == 1 ? " argument"
-                                                  : " arguments",
-                               ", not ", std::to_string(count)),
-                        column(name));
-    const std::size_t end = previous_.end;
-    if (f.op == tape_op::pow)
-      return raise(args[0], args[1], quoted(name), column(name), "", name.begin, end);
-    if (f.arguments == 1) return apply(f.op, args[0], 0, name.begin, end);
-    value v = args[0];
-    for (std::size_t k = 1; k < args.size(); ++k)
-      v = binary(f.op, v, args[k]);
-    v.begin = name.begin;
-    v.end = end;
-    return v;
-  }
-
-  // ---- making values: folding, sharing ----
-
-  /// base^e for a constant integer e: sqr for 2, pow otherwise. The text
-  /// [begin, end) is the power's.
-  value raise(const value& base, const value& e, const std::string& what, std::size_t at,
-              const char* hint, std::size_t begin, std::size_t end) {
-    if (!e.is_constant)
-      throw parse_error(concat("the exponent of ", what, " must be a constant integer", hint), at);
-    if (e.c != std::trunc(e.c))
-      throw parse_error(concat("the exponent ", shortest(e.c), " of ", what, " is not an integer"),
-                        at);
-    if (!(std::abs(e.c) <= double(std::numeric_limits<int>::max())))
-      throw parse_error(concat("the exponent ", shortest(e.c), " of ", what, " is out of range"),
-                        at);
-    const int n = int(e.c);
-    return n == 2 ? apply(tape_op::sqr, base, 0, begin, end)
-                  : apply(tape_op::pow, base, n, begin, end);
-  }
+  /// The expression whose value is v.
+  expression finish(const value& v) { return expression(std::move(nodes_), as_node(v)); }
 
   /// A unary operation (pow with exponent n) whose text is [begin, end).
   value apply(tape_op op, const value& a, int n, std::size_t begin, std::size_t end) {
@@ -529,7 +268,8 @@ private:
     return {false, 0.0, node({op, a.node, 0, n, 0.0}), begin, end};
   }
 
-  /// A binary operation, its mixed form if one operand is a constant.
+  /// A binary operation, its mixed form if one operand is a constant; its
+  /// text runs from a's beginning to b's end.
   value binary(tape_op op, const value& a, const value& b) {
     if (a.is_constant && b.is_constant) return folded(fold(op, a.c, b.c, 0), a.begin, b.end);
     tape_node n{op, a.node, b.node, 0, 0.0};
@@ -543,6 +283,19 @@ private:
     return {false, 0.0, node(n), a.begin, b.end};
   }
 
+  /// A folded constant, the text [begin, end); refused if it is not finite
+  /// (1/0, log(0), 2^2000), which no number type could hold as a constant.
+  value folded(double c, std::size_t begin, std::size_t end) const {
+    if (!std::isfinite(c))
+      throw error(concat("'", text_.substr(begin, end - begin), "' is ",
+                         std::isnan(c) ? "not a number" : "not finite"),
+                  begin);
+    return {true, c, 0, begin, end};
+  }
+
+  std::string_view text_;
+
+private:
   /// The operation with constant c on the left (or right) of a value.
   static tape_op mixed(tape_op op, bool constant_left) {
     switch (op) {
@@ -595,16 +348,6 @@ private:
     }
   }
 
-  /// A folded constant, the text [begin, end); refused if it is not finite
-  /// (1/0, log(0), 2^2000), which no number type could hold as a constant.
-  value folded(double c, std::size_t begin, std::size_t end) const {
-    if (!std::isfinite(c))
-      throw parse_error(concat("'", text_.substr(begin, end - begin), "' is ",
-                               std::isnan(c) ? "not a number" : "not finite"),
-                        begin + 1);
-    return {true, c, 0, begin, end};
-  }
-
   /// A value as a node: constants get one of their own (an equation that is
   /// a constant).
   std::uint32_t as_node(const value& v) {
@@ -637,12 +380,582 @@ private:
     }
   };
 
-  std::string_view text_;
-  token token_, previous_;
-  std::size_t variables_end_ = 0; ///< the end of the last run of x, y and z read
-  int depth_ = 0;
+  bool say_line_;
   std::vector<tape_node> nodes_;
   std::unordered_map<key, std::uint32_t, key_hash> shared_;
+};
+
+/// Reads an equation, with its definitions, into SSA nodes: the grammar at
+/// the top of this file, parsed top-down with an explicit stack of the
+/// rules under way (a model nests as deep as its memory allows, not as its
+/// thread's stack does).
+class equation_parser : tape_builder {
+public:
+  explicit equation_parser(std::string_view text)
+      : tape_builder(text, text.find('\n') != std::string_view::npos) {}
+
+  expression parse() {
+    check_length("an equation");
+    advance();
+    for (;;) {
+      while (token_.kind == token_kind::semicolon)
+        advance();
+      if (token_.kind == token_kind::end && !names_.empty())
+        throw error("expected the equation after the definitions", token_.begin);
+      if (defines()) {
+        definition();
+        continue;
+      }
+      const token first = token_;
+      const value h = sum();
+      end_statement();
+      while (token_.kind == token_kind::semicolon)
+        advance();
+      if (token_.kind == token_kind::end) return finish(h);
+      throw error("only the last statement is the equation: the others define names (r = ...)",
+                  first.begin);
+    }
+  }
+
+private:
+  /// Far deeper than any model (Fidget's prospero.vm is 677 levels deep as
+  /// a tree), and a bound on memory for hostile text: a level holds at most
+  /// four frames of the parser's stack.
+  static constexpr int max_depth = 100000;
+
+  enum class token_kind {
+    end,
+    number,
+    constant, ///< pi or e
+    variable,
+    function,
+    name, ///< any other word: a definition's name
+    plus,
+    minus,
+    times,
+    divide,
+    caret,
+    open,
+    close,
+    comma,
+    semicolon,
+    assign
+  };
+  struct token {
+    token_kind kind = token_kind::end;
+    std::size_t begin = 0, end = 0; ///< the text, as byte offsets
+    double number = 0;              ///< a number's value, or pi's or e's
+    int variable = 0;
+    const tape_function* function = nullptr;
+    bool new_line = false; ///< a line break outside parentheses before it
+  };
+
+  std::string_view text_of(const token& t) const { return text_.substr(t.begin, t.end - t.begin); }
+  std::string quoted(const token& t) const { return concat("'", text_of(t), "'"); }
+
+  // ---- lexing ----
+
+  static bool is_letter(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  }
+  static bool is_digit(char c) { return c >= '0' && c <= '9'; }
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+  /// The end of the word (letters and digits) that starts at p.
+  std::size_t word_end(std::size_t p) const {
+    while (p < text_.size() && (is_letter(text_[p]) || is_digit(text_[p])))
+      ++p;
+    return p;
+  }
+
+  /// Reads the next token into token_, keeping the last one in previous_.
+  /// Spaces, line breaks and comments (# to the end of the line) separate
+  /// tokens.
+  void advance() {
+    previous_ = token_;
+    std::size_t p = token_.end;
+    bool new_line = false;
+    while (p < text_.size()) {
+      if (text_[p] == '#') {
+        p = end_of_line(p);
+      } else if (is_space(text_[p])) {
+        new_line = new_line || text_[p] == '\n';
+        ++p;
+      } else {
+        break;
+      }
+    }
+    token_ = token{};
+    token_.begin = p;
+    token_.new_line = new_line && open_parentheses_ == 0;
+    if (p == text_.size()) {
+      token_.end = p;
+      return;
+    }
+    if (p < variables_end_) return variable(p); // inside a run such as xyz
+    const char c = text_[p];
+    if (is_digit(c) || (c == '.' && p + 1 < text_.size() && is_digit(text_[p + 1])))
+      return number(p);
+    if (is_letter(c)) return name(p);
+    static constexpr std::string_view symbols = "+-*/^(),;=";
+    static constexpr token_kind kinds[] = {
+        token_kind::plus,      token_kind::minus, token_kind::times, token_kind::divide,
+        token_kind::caret,     token_kind::open,  token_kind::close, token_kind::comma,
+        token_kind::semicolon, token_kind::assign};
+    const std::size_t k = symbols.find(c);
+    if (k == std::string_view::npos) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (byte >= 0x20 && byte < 0x7f) throw error(concat("unexpected character '", c, "'"), p);
+      static constexpr char hex[] = "0123456789abcdef";
+      throw error(concat("unexpected byte 0x", hex[byte >> 4], hex[byte & 15]), p);
+    }
+    token_.kind = kinds[k];
+    token_.end = p + 1;
+    if (token_.kind == token_kind::open) ++open_parentheses_;
+    if (token_.kind == token_kind::close && open_parentheses_ > 0) --open_parentheses_;
+  }
+
+  /// digits [. digits] [(e | E) [+-] digits], or . digits [...]; an e not
+  /// followed by digits, signed or not, is the constant e (2e-x is 2*e - x).
+  void number(std::size_t p) {
+    std::size_t q = p;
+    while (q < text_.size() && is_digit(text_[q]))
+      ++q;
+    if (q < text_.size() && text_[q] == '.') {
+      ++q;
+      while (q < text_.size() && is_digit(text_[q]))
+        ++q;
+    }
+    if (q < text_.size() && (text_[q] == 'e' || text_[q] == 'E')) {
+      std::size_t r = q + 1;
+      if (r < text_.size() && (text_[r] == '+' || text_[r] == '-')) ++r;
+      if (r < text_.size() && is_digit(text_[r])) {
+        while (r < text_.size() && is_digit(text_[r]))
+          ++r;
+        q = r;
+      }
+    }
+    token_.kind = token_kind::number;
+    token_.end = q;
+    const auto [end, ec] = std::from_chars(text_.data() + p, text_.data() + q, token_.number);
+    if (ec != std::errc{} || end != text_.data() + q || !std::isfinite(token_.number))
+      throw error(concat("number ", quoted(token_), " is out of range"), token_.begin);
+  }
+
+  /// A variable, a constant, a function or a name; a run of x, y and z is
+  /// read one letter at a time (xyz is x*y*z).
+  void name(std::size_t p) {
+    const std::size_t q = word_end(p);
+    const std::string_view word = text_.substr(p, q - p);
+    token_.end = q;
+    token_.kind = token_kind::name;
+    for (const tape_function& f : tape_functions) {
+      if (f.name == word) {
+        token_.kind = token_kind::function;
+        token_.function = &f;
+        return;
+      }
+    }
+    if (word == "pi" || word == "e") {
+      token_.kind = token_kind::constant;
+      token_.number = word == "pi" ? std::numbers::pi : std::numbers::e;
+    } else if (word.find_first_not_of("xyz") == std::string_view::npos) {
+      variables_end_ = q;
+      variable(p);
+    }
+  }
+
+  void variable(std::size_t p) {
+    token_.kind = token_kind::variable;
+    token_.variable = text_[p] - 'x';
+    token_.end = p + 1;
+  }
+
+  // ---- statements ----
+
+  /// Whether the statement at token_ is a definition: a word, then '='.
+  bool defines() const {
+    const token_kind k = token_.kind;
+    if (k != token_kind::name && k != token_kind::variable && k != token_kind::constant &&
+        k != token_kind::function)
+      return false;
+    std::size_t p = word_end(token_.begin);
+    while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\t'))
+      ++p;
+    return p < text_.size() && text_[p] == '=';
+  }
+
+  /// name = sum
+  void definition() {
+    const token name = token_;
+    const std::string_view word = text_.substr(name.begin, word_end(name.begin) - name.begin);
+    const std::string quoted_word = concat("'", word, "'");
+    if (name.kind == token_kind::variable)
+      throw error(concat(quoted_word, " cannot be defined: x, y and z are the variables"),
+                  name.begin);
+    if (name.kind == token_kind::constant)
+      throw error(concat(quoted_word, " cannot be defined: it is a constant"), name.begin);
+    if (name.kind == token_kind::function)
+      throw error(concat(quoted_word, " cannot be defined: it is a function"), name.begin);
+    if (const auto it = names_.find(word); it != names_.end())
+      throw error(concat(quoted_word, " is defined already (at ", where(it->second.at), ")"),
+                  name.begin);
+    advance(); // to '='
+    advance();
+    defining_ = word;
+    const value v = sum();
+    end_statement();
+    defining_ = {};
+    names_.emplace(word, definition_of{v, name.begin});
+  }
+
+  /// A statement ends at ';', a line break outside parentheses, or the end.
+  void end_statement() const {
+    if (token_.kind == token_kind::close) throw error("unbalanced ')'", token_.begin);
+    if (token_.kind == token_kind::comma) throw error("unexpected ','", token_.begin);
+    if (token_.kind == token_kind::assign)
+      throw error("unexpected '=' (a definition is a statement of its own: r = ...)", token_.begin);
+  }
+
+  /// The value of a name defined before, or why it has none.
+  value named(const token& t) {
+    const std::string_view word = text_of(t);
+    const auto it = names_.find(word);
+    if (it == names_.end()) throw unknown(t);
+    advance();
+    value v = it->second.v;
+    v.begin = t.begin;
+    v.end = t.end;
+    v.written = spelling::other;
+    return v;
+  }
+
+  parse_error unknown(const token& t) const {
+    const std::string_view word = text_of(t);
+    if (word == defining_)
+      return error(concat(quoted(t), " is used in its own definition"), t.begin);
+    if (const std::size_t later = later_definition(word, t.end); later != std::string_view::npos)
+      return error(concat(quoted(t), " is used before its definition (at ", where(later), ")"),
+                   t.begin);
+    std::size_t after = t.end;
+    while (after < text_.size() && is_space(text_[after]))
+      ++after;
+    if (after < text_.size() && text_[after] == '(')
+      return error(concat("unknown function ", quoted(t)), t.begin);
+    return error(concat("unknown name ", quoted(t), " (the variables are x, y and z)"), t.begin);
+  }
+
+  /// Where `word` is defined after `from`, or npos: the word whole, then '='.
+  std::size_t later_definition(std::string_view word, std::size_t from) const {
+    for (std::size_t p = text_.find(word, from); p != std::string_view::npos;
+         p = text_.find(word, p + 1)) {
+      if (p > 0 && (is_letter(text_[p - 1]) || is_digit(text_[p - 1]))) continue;
+      std::size_t q = p + word.size();
+      if (word_end(q) != q) continue;
+      while (q < text_.size() && (text_[q] == ' ' || text_[q] == '\t'))
+        ++q;
+      if (q < text_.size() && text_[q] == '=') return p;
+    }
+    return std::string_view::npos;
+  }
+
+  // ---- the grammar ----
+
+  /// The rules of the grammar, as frames on the parser's stack.
+  enum class rule : std::uint8_t { sum, product, unary, power, primary };
+  /// A rule under way: `stage` says where it resumes when the rule it
+  /// called gives its value (0: it starts).
+  struct frame {
+    rule r;
+    std::uint8_t stage = 0;
+    bool after_ambiguous_division = false; ///< a product's: no factor may follow
+    token op{};                            ///< its operator, '(' or function
+    std::size_t open = 0;                  ///< a call's '('
+    std::size_t first_argument = 0;        ///< a call's, in arguments_
+    value v{};                             ///< its value so far
+  };
+
+  /// A level of nesting begins at token_: counted, so that hostile text
+  /// meets a clear error before it meets the memory's end.
+  void nest() {
+    if (++depth_ > max_depth)
+      throw error(concat("nesting deeper than ", std::to_string(max_depth), " levels"),
+                  token_.begin);
+  }
+
+  static bool starts_factor(token_kind k) {
+    return k == token_kind::constant || k == token_kind::variable || k == token_kind::function ||
+           k == token_kind::name || k == token_kind::open;
+  }
+
+  /// sum at token_: runs the rules off the stack of frames until the first
+  /// gives its value.
+  value sum() {
+    frames_.push_back({rule::sum});
+    value v{};
+    for (;;) {
+      // The step reads the value called for in v and may leave its own
+      // there; it only changes the frame it is given.
+      if (const std::optional<rule> call = step(frames_.back(), v)) {
+        frames_.push_back({*call});
+        continue;
+      }
+      frames_.pop_back();
+      if (frames_.empty()) return v;
+    }
+  }
+
+  /// Runs frame f until it calls a rule (returned) or has its value (left
+  /// in v, nullopt returned).
+  std::optional<rule> step(frame& f, value& v) {
+    switch (f.r) {
+    case rule::sum:
+      return sum_step(f, v);
+    case rule::product:
+      return product_step(f, v);
+    case rule::unary:
+      return unary_step(f, v);
+    case rule::power:
+      return power_step(f, v);
+    default:
+      return primary_step(f, v);
+    }
+  }
+
+  // sum := product (('+' | '-') product)*
+  std::optional<rule> sum_step(frame& f, value& v) {
+    if (f.stage == 0) {
+      f.stage = 1;
+      return rule::product;
+    }
+    f.v = f.stage == 1
+              ? v
+              : binary(f.op.kind == token_kind::plus ? tape_op::add : tape_op::sub, f.v, v);
+    if (token_.kind == token_kind::plus || token_.kind == token_kind::minus) {
+      f.op = token_;
+      advance();
+      f.stage = 2;
+      return rule::product;
+    }
+    v = f.v;
+    return std::nullopt;
+  }
+
+  // product := unary (('*' | '/') unary | power)*; stage 2 resumes after a
+  // '*' or '/', stage 3 after an implicit multiplication.
+  std::optional<rule> product_step(frame& f, value& v) {
+    if (f.stage == 0) {
+      f.stage = 1;
+      return rule::unary;
+    }
+    if (f.stage == 1) {
+      f.v = v;
+    } else if (f.stage == 2) {
+      // A numeric fraction (9/4, -9/80) is a coefficient: a factor may
+      // follow it. f.v is still as written only if it is the product's first
+      // operand (binary() makes every result spelling::other).
+      const bool divide = f.op.kind == token_kind::divide;
+      const bool numeric_fraction =
+          divide && f.v.written != spelling::other && v.written == spelling::literal;
+      f.v = binary(divide ? tape_op::div : tape_op::mul, f.v, v);
+      f.after_ambiguous_division = divide && !numeric_fraction;
+    } else {
+      f.v = binary(tape_op::mul, f.v, v);
+    }
+    if (token_.kind == token_kind::times || token_.kind == token_kind::divide) {
+      f.op = token_;
+      advance();
+      f.stage = 2;
+      return rule::unary;
+    }
+    if (!token_.new_line && starts_factor(token_.kind)) {
+      if (f.after_ambiguous_division)
+        throw error("a factor right after a division is ambiguous (write a/(b*c) or a/b*c)",
+                    token_.begin);
+      f.stage = 3;
+      return rule::power;
+    }
+    if (!token_.new_line && token_.kind == token_kind::number)
+      throw error(concat("expected an operator before ", quoted(token_)), token_.begin);
+    v = f.v;
+    return std::nullopt;
+  }
+
+  // unary := ('-' | '+') unary | power
+  std::optional<rule> unary_step(frame& f, value& v) {
+    if (f.stage == 0) {
+      if (token_.kind != token_kind::minus && token_.kind != token_kind::plus) {
+        f.r = rule::power; // the frame is power's from here
+        return power_step(f, v);
+      }
+      f.op = token_;
+      nest();
+      advance();
+      f.stage = 1;
+      return rule::unary;
+    }
+    const spelling written =
+        v.written == spelling::other ? spelling::other : spelling::signed_literal;
+    if (f.op.kind == token_kind::minus) v = apply(tape_op::neg, v, 0, f.op.begin, v.end);
+    v.begin = f.op.begin;
+    v.written = written;
+    --depth_;
+    return std::nullopt;
+  }
+
+  // power := primary ('^' unary)?
+  std::optional<rule> power_step(frame& f, value& v) {
+    if (f.stage == 0) {
+      f.stage = 1;
+      return rule::primary;
+    }
+    if (f.stage == 1) {
+      if (token_.kind != token_kind::caret) return std::nullopt; // v, the primary
+      f.v = v;
+      f.op = token_;
+      nest();
+      advance();
+      f.stage = 2;
+      return rule::unary;
+    }
+    const bool base_is_e = text_.substr(f.v.begin, f.v.end - f.v.begin) == "e";
+    v = raise(f.v, v, "'^'", f.op.begin, base_is_e ? " (for e^x write exp(x))" : "", f.v.begin,
+              v.end);
+    --depth_;
+    return std::nullopt;
+  }
+
+  // primary := number | x | y | z | pi | e | name | '(' sum ')' | function '(' sum (',' sum)* ')';
+  // stage 1 resumes in parentheses, stage 2 after a call's argument.
+  std::optional<rule> primary_step(frame& f, value& v) {
+    if (f.stage == 1) {
+      close(f.op.begin);
+      v.begin = f.op.begin;
+      v.end = previous_.end;
+      v.written = spelling::other; // (9)/4 x is no numeric fraction
+      --depth_;
+      return std::nullopt;
+    }
+    if (f.stage == 2) {
+      arguments_.push_back(v);
+      if (token_.kind == token_kind::comma) {
+        advance();
+        return rule::sum;
+      }
+      close(f.open);
+      v = call(f.op, f.first_argument);
+      --depth_;
+      return std::nullopt;
+    }
+    const token t = token_;
+    switch (t.kind) {
+    case token_kind::number:
+      advance();
+      v = {true, t.number, 0, t.begin, t.end, spelling::literal};
+      return std::nullopt;
+    case token_kind::constant:
+      advance();
+      v = {true, t.number, 0, t.begin, t.end};
+      return std::nullopt;
+    case token_kind::variable:
+      advance();
+      v = {false, 0.0, std::uint32_t(t.variable), t.begin, t.end};
+      return std::nullopt;
+    case token_kind::name:
+      v = named(t);
+      return std::nullopt;
+    case token_kind::open:
+      f.op = t;
+      nest();
+      advance();
+      f.stage = 1;
+      return rule::sum;
+    case token_kind::function:
+      f.op = t;
+      advance();
+      if (token_.kind != token_kind::open)
+        throw error(concat("expected '(' after ", quoted(t)), t.begin);
+      f.open = token_.begin;
+      nest();
+      advance();
+      f.first_argument = arguments_.size();
+      f.stage = 2;
+      return rule::sum;
+    default:
+      break;
+    }
+    if (previous_.end > 0) // after an operator, '(', ',', '=' or ';'
+      throw error(concat("expected an expression after ", quoted(previous_)), previous_.begin);
+    if (t.kind == token_kind::close) throw error("unbalanced ')'", t.begin);
+    throw error("expected an expression", t.begin);
+  }
+
+  /// Consumes the ')' that closes the '(' at byte `open`.
+  void close(std::size_t open) {
+    if (token_.kind != token_kind::close) throw error("unbalanced '('", open);
+    advance();
+  }
+
+  /// The function `name` of the arguments from `first` on, which it takes
+  /// off arguments_.
+  value call(const token& name, std::size_t first) {
+    const tape_function& f = *name.function;
+    const std::size_t count = arguments_.size() - first;
+    const bool variadic = f.op == tape_op::min || f.op == tape_op::max;
+    const std::size_t arguments = std::size_t(f.arguments);
+    if (variadic ? count < arguments : count != arguments)
+      throw error(concat(quoted(name), " takes ", std::to_string(f.arguments),
+                         variadic           ? " or more arguments"
+                         : f.arguments == 1 ? " argument"
+                                            : " arguments",
+                         ", not ", std::to_string(count)),
+                  name.begin);
+    const value* args = arguments_.data() + first;
+    const std::size_t end = previous_.end;
+    value v;
+    if (f.op == tape_op::pow) {
+      v = raise(args[0], args[1], quoted(name), name.begin, "", name.begin, end);
+    } else if (f.arguments == 1) {
+      v = apply(f.op, args[0], 0, name.begin, end);
+    } else {
+      v = args[0];
+      for (std::size_t k = 1; k < count; ++k)
+        v = binary(f.op, v, args[k]);
+      v.begin = name.begin;
+      v.end = end;
+    }
+    arguments_.resize(first);
+    return v;
+  }
+
+  /// base^e for a constant integer e: sqr for 2, pow otherwise. The text
+  /// [begin, end) is the power's; errors are at byte `at`.
+  value raise(const value& base, const value& e, const std::string& what, std::size_t at,
+              const char* hint, std::size_t begin, std::size_t end) {
+    if (!e.is_constant)
+      throw error(concat("the exponent of ", what, " must be a constant integer", hint), at);
+    if (e.c != std::trunc(e.c))
+      throw error(concat("the exponent ", shortest(e.c), " of ", what, " is not an integer"), at);
+    if (!(std::abs(e.c) <= double(std::numeric_limits<int>::max())))
+      throw error(concat("the exponent ", shortest(e.c), " of ", what, " is out of range"), at);
+    const int n = int(e.c);
+    return n == 2 ? apply(tape_op::sqr, base, 0, begin, end)
+                  : apply(tape_op::pow, base, n, begin, end);
+  }
+
+  struct definition_of {
+    value v;
+    std::size_t at; ///< the name's byte in the text
+  };
+
+  token token_, previous_;
+  std::size_t variables_end_ = 0; ///< the end of the last run of x, y and z read
+  std::size_t open_parentheses_ = 0;
+  int depth_ = 0;
+  std::vector<frame> frames_;
+  std::vector<value> arguments_; ///< of the calls under way, innermost last
+  std::unordered_map<std::string_view, definition_of> names_;
+  std::string_view defining_; ///< the name whose definition is being read
 };
 
 } // namespace detail
