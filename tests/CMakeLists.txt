@@ -39,6 +39,7 @@ set(rangecast_test_files
   expression_parse_test      5
   expression_fuzz_test       3
   expression_eval_test       1
+  expression_vm_test         1
   expression_render_test     1
   tape_test                  2
   raycast_test               4
@@ -124,6 +125,9 @@ endif()
 # The IEEE 1788 test vectors (ITF1788) are read at run time from the source tree.
 set_source_files_properties(interval_itf1788_test.cpp PROPERTIES
   COMPILE_DEFINITIONS "RANGECAST_ITF1788_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data/itf1788\"")
+# Fidget's models, kept in models/, are read at run time from the source tree.
+set_source_files_properties(expression_vm_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RANGECAST_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/models\"")
 # Catch2 v3 brings its own main; v2 (Debian 12) gets ours. The test
 # framework itself needs no sanitizer, and is the dearest file to compile
 # with one.

@@ -5,6 +5,7 @@
 //     double v = h(0.1, 0.2, 0.3);                     // a point
 //     interval<> r = h(ix, iy, iz);                    // an enclosure
 //     frame f = render<reduced_affine<>>(h, scene);    // like a lambda
+//     const expression m = parse_vm(text);              // Fidget's .vm format
 //
 // Grammar, loosest first; binary operators associate to the left but for ^:
 //   model    := (name '=' sum end)* sum end?            definitions, then h
@@ -90,9 +91,9 @@
 
 namespace rangecast {
 
-/// What parse() throws for text that is not a model: the message is the
-/// problem, then " at column N" (1-based, in bytes) for text of one line,
-/// " at line L, column N" for text of several.
+/// What parse() and parse_vm() throw for text that is not a model: the
+/// message is the problem, then " at column N" (1-based, in bytes) for text
+/// of one line, " at line L, column N" for text of several.
 class parse_error : public std::invalid_argument {
 public:
   parse_error(const std::string& problem, std::size_t column)
@@ -153,6 +154,17 @@ private:
 /// where it is.
 inline expression parse(std::string_view equation);
 
+/// Parses a model in Fidget's .vm format: one SSA operation a line, `id op
+/// operands...`, the last line's value being h; lines that start with '#'
+/// and blank lines are skipped, and an id may be any word (a later line with
+/// the same id replaces it, as in Fidget). The operations are those of
+/// Fidget's and MPR's published models: var-x var-y var-z, const (a number),
+/// add sub mul div min max, neg square sqrt abs exp ln sin cos; Fidget's
+/// others (tan, atan2, floor, mod, ...) are refused as unsupported. The same
+/// tape as parse() makes: folded, shared, square as sqr. Throws parse_error
+/// with the line and column of the problem.
+inline expression parse_vm(std::string_view text);
+
 // ---- implementation ----
 
 namespace detail {
@@ -208,7 +220,8 @@ inline text_position position_of(std::string_view text, std::size_t offset) {
 }
 
 /// The SSA nodes of a tape as its text is read, with constants folded and
-/// repeated operations shared as each one is made.
+/// repeated operations shared as each one is made: what both syntaxes
+/// (parse, parse_vm) build their expressions with.
 class tape_builder {
 protected:
   /// Node indices are 32 bits, and memory grows with the text (some 100
@@ -958,6 +971,128 @@ private:
   std::string_view defining_; ///< the name whose definition is being read
 };
 
+/// One operation of Fidget's .vm format: its name, the tape's operation and
+/// the operands it takes (var-x, var-y, var-z: none, their variable's
+/// index in n).
+struct vm_operation {
+  std::string_view name;
+  tape_op op;
+  int operands;
+  int n = 0;
+};
+inline constexpr vm_operation vm_operations[] = {
+    {"var-x", tape_op::variable, 0, 0}, {"var-y", tape_op::variable, 0, 1},
+    {"var-z", tape_op::variable, 0, 2}, {"const", tape_op::constant, 1},
+    {"add", tape_op::add, 2},           {"sub", tape_op::sub, 2},
+    {"mul", tape_op::mul, 2},           {"div", tape_op::div, 2},
+    {"min", tape_op::min, 2},           {"max", tape_op::max, 2},
+    {"neg", tape_op::neg, 1},           {"square", tape_op::sqr, 1},
+    {"sqrt", tape_op::sqrt, 1},         {"abs", tape_op::abs, 1},
+    {"exp", tape_op::exp, 1},           {"ln", tape_op::log, 1},
+    {"sin", tape_op::sin, 1},           {"cos", tape_op::cos, 1},
+};
+/// Fidget's other operations, which the tape has not.
+inline constexpr std::string_view vm_unsupported[] = {"floor", "ceil",    "round", "tan",  "asin",
+                                                      "acos",  "atan",    "not",   "rand", "atan2",
+                                                      "mod",   "compare", "and",   "or",   "mix"};
+
+/// Reads Fidget's .vm text into SSA nodes, line by line.
+class vm_parser : tape_builder {
+public:
+  explicit vm_parser(std::string_view text) : tape_builder(text, true) {}
+
+  expression parse() {
+    check_length("a .vm model");
+    std::unordered_map<std::string_view, value> values;
+    std::optional<value> last;
+    std::vector<std::size_t> words; // [begin, end) pairs of the line's words
+    for (std::size_t line = 0; line < text_.size();) {
+      const std::size_t line_end = end_of_line(line);
+      words.clear();
+      for (std::size_t p = line; p < line_end;) {
+        if (is_space(text_[p])) {
+          ++p;
+          continue;
+        }
+        words.push_back(p);
+        while (p < line_end && !is_space(text_[p]))
+          ++p;
+        words.push_back(p);
+      }
+      const std::size_t begin = line;
+      line = line_end + 1;
+      if (words.empty() || text_[words[0]] == '#') continue;
+      const value v = operation(words, values, begin, line_end);
+      values.insert_or_assign(word(words, 0), v); // as Fidget: a later line may rename
+      last = v;
+    }
+    if (!last) throw error("a .vm model without operations", text_.size());
+    return finish(*last);
+  }
+
+private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  std::string_view word(const std::vector<std::size_t>& words, std::size_t k) const {
+    return text_.substr(words[2 * k], words[2 * k + 1] - words[2 * k]);
+  }
+
+  /// The value of the line [begin, end): `id op operands...`.
+  value operation(const std::vector<std::size_t>& words,
+                  const std::unordered_map<std::string_view, value>& values, std::size_t begin,
+                  std::size_t end) {
+    const std::size_t count = words.size() / 2;
+    if (count < 2)
+      throw error(concat("expected an operation after '", word(words, 0), "'"), words[0]);
+    const std::string_view name = word(words, 1);
+    const vm_operation* o = nullptr;
+    for (const vm_operation& known : vm_operations)
+      if (known.name == name) o = &known;
+    if (o == nullptr) {
+      for (const std::string_view other : vm_unsupported)
+        if (other == name)
+          throw error(concat("unsupported operation '", name, "' (the tape has no ", name, ")"),
+                      words[2]);
+      throw error(concat("unknown operation '", name, "'"), words[2]);
+    }
+    if (count - 2 != std::size_t(o->operands))
+      throw error(concat("'", name, "' takes ", std::to_string(o->operands),
+                         o->operands == 1 ? " operand" : " operands", ", not ",
+                         std::to_string(count - 2)),
+                  words[2]);
+    if (o->op == tape_op::variable) return {false, 0.0, std::uint32_t(o->n), begin, end};
+    if (o->op == tape_op::constant) return constant(words[4], words[5], begin, end);
+    value a = operand(words, values, 2);
+    a.begin = begin; // a folded constant's error quotes the line
+    if (o->operands == 1) return apply(o->op, a, 0, begin, end);
+    value b = operand(words, values, 3);
+    b.end = end;
+    return binary(o->op, a, b);
+  }
+
+  /// The number [p, q) of a const.
+  value constant(std::size_t p, std::size_t q, std::size_t begin, std::size_t end) const {
+    double c = 0;
+    const auto [stop, ec] = std::from_chars(text_.data() + p, text_.data() + q, c);
+    const std::string quoted = concat("'", text_.substr(p, q - p), "'");
+    if (stop != text_.data() + q || (ec != std::errc{} && ec != std::errc::result_out_of_range))
+      throw error(concat(quoted, " is not a number"), p);
+    if (ec != std::errc{}) throw error(concat("number ", quoted, " is out of range"), p);
+    if (!std::isfinite(c)) throw error(concat("number ", quoted, " is not finite"), p);
+    return {true, c, 0, begin, end};
+  }
+
+  /// The value the k-th word names.
+  value operand(const std::vector<std::size_t>& words,
+                const std::unordered_map<std::string_view, value>& values, std::size_t k) const {
+    const std::string_view id = word(words, k);
+    const auto it = values.find(id);
+    if (it == values.end())
+      throw error(concat("unknown operand '", id, "' (not the id of an earlier line)"),
+                  words[2 * k]);
+    return it->second;
+  }
+};
+
 } // namespace detail
 
 inline expression::expression(std::vector<detail::tape_node> nodes, std::uint32_t root)
@@ -966,6 +1101,8 @@ inline expression::expression(std::vector<detail::tape_node> nodes, std::uint32_
 inline expression parse(std::string_view equation) {
   return detail::equation_parser(equation).parse();
 }
+
+inline expression parse_vm(std::string_view text) { return detail::vm_parser(text).parse(); }
 
 /// Writes the tree below the root with an explicit stack (a long sum is a
 /// deep tree), each operand in parentheses only where the grammar needs
