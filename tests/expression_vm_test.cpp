@@ -163,6 +163,13 @@ TEST_CASE("Fidget's models read as their lines compute", "[expression][vm]") {
       CHECK(r.lower() <= expected);
       CHECK(expected <= r.upper());
     }
+    // Written out as one equation (a tree as deep as the model), the same
+    // tape again: the equation syntax merges what the model shares.
+    const expression tree = parse(to_string(h));
+    CHECK(tree.operations() == h.operations());
+    CHECK(to_string(tree) == to_string(h));
+    for (const auto& [x, y, z] : points)
+      CHECK(tree(x, y, z) == h(x, y, z));
     // Both surfaces cross zero in [-1, 1]^3: the values compared above
     // are of a shape, not of a constant.
     bool negative = false, positive = false;

@@ -137,7 +137,9 @@ public:
   /// An equation parse() turns into this same tape: the operations as
   /// written, each shared one spelled out again, with explicit '*', folded
   /// constants in shortest round-trip form and only the parentheses the
-  /// grammar needs. parse(to_string(e)) evaluates exactly as e does.
+  /// grammar needs. parse(to_string(e)) evaluates exactly as e does. The
+  /// text is a tree: a model whose shared parts share parts grows with the
+  /// number of paths through it (Fidget's bear.vm: 657 lines, 63 KB).
   friend std::string to_string(const expression& e);
 
 private:
