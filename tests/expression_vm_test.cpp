@@ -7,6 +7,8 @@
 #include <rangecast/expression.hpp>
 #include <rangecast/interval.hpp>
 
+#include "test_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -141,6 +143,29 @@ constexpr double points[][3] = {{0.0, 0.0, 0.0},    {0.1, -0.2, 0.3},    {0.55, 
                                 {-0.9, 0.8, 0.05},  {0.33, 0.66, -0.99}, {1.5, -1.25, 2.0},
                                 {-0.02, 0.4, 0.61}, {0.7, -0.7, 0.0}};
 
+/// Every operation of the format once, in a file as Fidget writes them
+/// (with a blank line, a comment and stray whitespace).
+const std::string every_operation = "# every operation\n"
+                                    "\n"
+                                    "x var-x\n"
+                                    "y var-y\n"
+                                    "z var-z\n"
+                                    "  c  const  2.5\t\r\n"
+                                    "a add x y\n"
+                                    "s sub a z\n"
+                                    "m mul s c\n"
+                                    "d div m y\n"
+                                    "lo min d x\n"
+                                    "hi max lo z\n"
+                                    "n neg hi\n"
+                                    "q square n\n"
+                                    "r sqrt q\n"
+                                    "b abs r\n"
+                                    "e exp b\n"
+                                    "l ln e\n"
+                                    "si sin l\n"
+                                    "co cos si\n";
+
 } // namespace
 
 TEST_CASE("Fidget's models read as their lines compute", "[expression][vm]") {
@@ -186,26 +211,7 @@ TEST_CASE("Fidget's models read as their lines compute", "[expression][vm]") {
 }
 
 TEST_CASE("every operation of the .vm format, and its tape", "[expression][vm]") {
-  const std::string text = "# every operation\n"
-                           "\n"
-                           "x var-x\n"
-                           "y var-y\n"
-                           "z var-z\n"
-                           "  c  const  2.5\t\r\n"
-                           "a add x y\n"
-                           "s sub a z\n"
-                           "m mul s c\n"
-                           "d div m y\n"
-                           "lo min d x\n"
-                           "hi max lo z\n"
-                           "n neg hi\n"
-                           "q square n\n"
-                           "r sqrt q\n"
-                           "b abs r\n"
-                           "e exp b\n"
-                           "l ln e\n"
-                           "si sin l\n"
-                           "co cos si\n";
+  const std::string& text = every_operation;
   const expression h = parse_vm(text);
   const reference_model reference(text);
   for (const auto& [x, y, z] : points) {
@@ -267,11 +273,16 @@ TEST_CASE("every .vm error names the problem, its line and column", "[expression
       {"c const nan\n", "number 'nan' is not finite at line 1, column 9"},
       {"a const 1\nb const 0\nc div a b\n", "'c div a b' is not finite at line 3, column 1"},
       {"a const -1\nb sqrt a\n", "'b sqrt a' is not a number at line 2, column 1"},
+      {"x var-x\ny neg\001 x\n", "unexpected byte 0x01 at line 2, column 6"},
+      {"x var-x\ny neg x\177\n", "unexpected byte 0x7f at line 2, column 8"},
+      // Control bytes in comments are skipped with them; ids may be UTF-8.
+      {"# a comment may hold \001\n\xc3\xa9 var-x\n_1 neg \xc3\xa9\n", ""},
   };
   for (const auto& [text, message] : cases) {
     INFO("[" << text << "]");
     CHECK(error_of(text) == message);
   }
+  CHECK(error_of(std::string("c const \0002\n", 11)) == "unexpected byte 0x00 at line 1, column 9");
   try {
     parse_vm("x var-x\n\n# a comment\ny var-y\n z mul x q\n");
     FAIL("no exception");
@@ -284,4 +295,67 @@ TEST_CASE("every .vm error names the problem, its line and column", "[expression
 TEST_CASE("a .vm model too long to hold is refused before it is read", "[expression][vm][limits]") {
   const std::string huge((std::size_t(1) << 24) + 1, '#');
   CHECK(error_of(huge) == "a .vm model longer than 16 MiB at line 1, column 1");
+}
+
+TEST_CASE("mutated .vm text parses as its lines compute, or is refused with a line and column",
+          "[expression][vm][fuzz]") {
+  rctest::rng g(22);
+  static constexpr std::string_view pieces[] = {
+      " add", " sub", " square", " const", " var-x", " tan",   " x", " c",  " q", "#",
+      "\n",   " ",    "\t",      "\r\n",   "\v",     " 1e999", " 0", " -2", " ln"};
+  long parsed = 0, refused = 0;
+  std::string first_failure;
+  const auto fail = [&](const std::string& text, const std::string& what) {
+    if (first_failure.empty()) first_failure = "[" + text + "]: " + what;
+  };
+  for (int k = 0; k < 8000; ++k) {
+    std::string text = every_operation;
+    for (int edits = 1 + int(g.below(4)); edits > 0; --edits) {
+      const std::size_t at = std::size_t(g.below(int(text.size())));
+      switch (g.below(4)) {
+      case 0:
+        text.erase(at, std::size_t(g.below(6)));
+        break;
+      case 1:
+        text.insert(at, pieces[std::size_t(g.below(int(std::size(pieces))))]);
+        break;
+      case 2:
+        text[at] = char(g.below(256));
+        break;
+      default: // a line again, further down
+        text.insert(std::min(text.size(), at + std::size_t(g.below(40))),
+                    text.substr(at, text.find('\n', at) - at + 1));
+        break;
+      }
+    }
+    try {
+      const expression h = parse_vm(text);
+      ++parsed;
+      const reference_model reference(text);
+      for (const auto& [x, y, z] : points) {
+        const double u = h(x, y, z), v = reference(x, y, z);
+        if (!(u == v || (std::isnan(u) && std::isnan(v)))) fail(text, "evaluates differently");
+      }
+    } catch (const parse_error& e) {
+      ++refused;
+      std::size_t lines = 1, line_begin = 0;
+      for (std::size_t p = 0; p < text.size(); ++p)
+        if (text[p] == '\n') {
+          if (lines++ == e.line() - 1) line_begin = p + 1;
+        }
+      const std::size_t line_end = std::min(text.find('\n', line_begin), text.size());
+      const std::string tail =
+          " at line " + std::to_string(e.line()) + ", column " + std::to_string(e.column());
+      const std::string message = e.what();
+      if (message.size() <= tail.size() || message.substr(message.size() - tail.size()) != tail)
+        fail(text, "no line and column at the end: " + message);
+      if (e.line() < 1 || e.line() > lines || e.column() < 1 || (e.line() > 1 && line_begin == 0) ||
+          e.column() > line_end - line_begin + 1)
+        fail(text, "line or column outside the text: " + message);
+    }
+  }
+  INFO(first_failure);
+  CHECK(first_failure.empty());
+  CHECK(parsed > 200); // both sides are exercised
+  CHECK(refused > 200);
 }

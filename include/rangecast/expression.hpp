@@ -255,6 +255,16 @@ protected:
     const text_position p = position_of(text_, offset);
     return say_line_ ? parse_error(problem, p.line, p.column) : parse_error(problem, p.column);
   }
+  /// The error for byte p of the text, which nothing reads: quoted if it is
+  /// printable ASCII, else in hex (a message holds no control bytes).
+  parse_error unexpected(std::size_t p) const {
+    const char c = text_[p];
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) return error(concat("unexpected character '", c, "'"), p);
+    static constexpr char hex[] = "0123456789abcdef";
+    return error(concat("unexpected byte 0x", hex[byte >> 4], hex[byte & 15]), p);
+  }
+
   /// Where byte `offset` is, as an error says it.
   std::string where(std::size_t offset) const {
     const text_position p = position_of(text_, offset);
@@ -518,12 +528,7 @@ private:
         token_kind::caret,     token_kind::open,  token_kind::close, token_kind::comma,
         token_kind::semicolon, token_kind::assign};
     const std::size_t k = symbols.find(c);
-    if (k == std::string_view::npos) {
-      const auto byte = static_cast<unsigned char>(c);
-      if (byte >= 0x20 && byte < 0x7f) throw error(concat("unexpected character '", c, "'"), p);
-      static constexpr char hex[] = "0123456789abcdef";
-      throw error(concat("unexpected byte 0x", hex[byte >> 4], hex[byte & 15]), p);
-    }
+    if (k == std::string_view::npos) throw unexpected(p);
     token_.kind = kinds[k];
     token_.end = p + 1;
     if (token_.kind == token_kind::open) ++open_parentheses_;
@@ -1024,6 +1029,12 @@ public:
       const std::size_t begin = line;
       line = line_end + 1;
       if (words.empty() || text_[words[0]] == '#') continue;
+      // Ids may be any words, in UTF-8 too; control bytes would go into
+      // the messages that quote them.
+      for (std::size_t p = begin; p < line_end; ++p) {
+        const auto byte = static_cast<unsigned char>(text_[p]);
+        if ((byte < 0x20 && !is_space(text_[p])) || byte == 0x7f) throw unexpected(p);
+      }
       const value v = operation(words, values, begin, line_end);
       values.insert_or_assign(word(words, 0), v); // as Fidget: a later line may rename
       last = v;
@@ -1033,7 +1044,10 @@ public:
   }
 
 private:
-  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  /// Within a line: what Fidget's reader (Rust's split_whitespace) splits at.
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+  }
   std::string_view word(const std::vector<std::size_t>& words, std::size_t k) const {
     return text_.substr(words[2 * k], words[2 * k + 1] - words[2 * k]);
   }
