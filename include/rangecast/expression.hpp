@@ -226,8 +226,9 @@ inline text_position position_of(std::string_view text, std::size_t offset) {
 /// (parse, parse_vm) build their expressions with.
 class tape_builder {
 protected:
-  /// Node indices are 32 bits, and memory grows with the text (some 100
-  /// bytes a byte at worst): 16 MiB holds 100 times Fidget's largest model.
+  /// Node indices are 32 bits, and memory grows with the text (a flat sum
+  /// x + x + ... of 16 MiB takes 1 GB, the worst case measured): 16 MiB
+  /// holds 100 times Fidget's largest model.
   static constexpr std::size_t max_length = std::size_t(1) << 24;
 
   /// Errors in text with lines (`say_line`) give line and column, else the
