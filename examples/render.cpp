@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -329,17 +330,39 @@ int report_dry_run(const settings& s, const std::string& what, double bytes) {
   return 0;
 }
 
+/// --equation's expression: the equation given, or with @FILE the model in
+/// FILE, Fidget's .vm format if its name ends in .vm, else the equation
+/// syntax. A mistake is named with the file, line and column.
+expression read_equation(const std::string& equation) {
+  if (equation.empty() || equation[0] != '@') {
+    try {
+      return parse(equation);
+    } catch (const parse_error& e) {
+      throw usage_error(std::string("--equation: ") + e.what());
+    }
+  }
+  const std::string file = equation.substr(1), what = "--equation " + equation + ": ";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw usage_error(what + (fs::exists(file, ec) ? "not a regular file" : "no such file"));
+  // One byte over the parsers' 16 MiB is enough for them to refuse the rest.
+  std::string text(std::size_t(std::min<std::uintmax_t>(fs::file_size(file, ec), (1 << 24) + 1)),
+                   '\0');
+  std::ifstream in(file, std::ios::binary);
+  if (ec || !in.read(text.data(), std::streamsize(text.size())))
+    throw usage_error(what + "cannot read the file");
+  try {
+    return fs::path(file).extension() == ".vm" ? parse_vm(text) : parse(text);
+  } catch (const parse_error& e) {
+    throw usage_error(what + e.what());
+  }
+}
+
 /// --equation: the scene from --box, --eye, --target and --fov (or their
 /// defaults), one render, its files and summary; with --dry-run, only the
 /// checks. bytes: its peak_bytes.
 int run_equation(settings& s, double bytes) {
-  const expression h = [&] {
-    try {
-      return parse(s.equation);
-    } catch (const parse_error& e) {
-      throw usage_error(std::string("--equation: ") + e.what());
-    }
-  }();
+  const expression h = read_equation(s.equation);
   if (!(s.fov > 0 && s.fov < 180)) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", s.fov);
@@ -395,10 +418,12 @@ int run(int argc, char** argv) {
   app.footer(
       "Equations: x, y, z, numbers (2, .5, 1e-3), pi, e, + - * / and ^ with a constant integer\n"
       "exponent, parentheses, sqr sqrt exp log sin cos abs min max pow(a, n); 4x^2, 2(x + y),\n"
-      "(x + 1)(x - 1) and xyz multiply. Without --box, a search along rays from the origin\n"
-      "picks a cube around the sign changes of the equation it finds (out to 100), or takes\n"
-      "[-2, 2]^3. Without --eye, the camera looks from the Table 1 views' direction (from +x,\n"
-      "-y, +z) at --target (default: the box's centre), just far enough to see the whole box.\n"
+      "(x + 1)(x - 1) and xyz multiply. Statements name shared parts before h, ended by ; or a\n"
+      "line break: \"r = x^2 + y^2; max(r + z^2 - 1, 0.25 - r)\"; # starts a comment. Without\n"
+      "--box, a search along rays from the origin picks a cube around the sign changes of the\n"
+      "equation it finds (out to 100), or takes [-2, 2]^3. Without --eye, the camera looks from\n"
+      "the Table 1 views' direction (from +x, -y, +z) at --target (default: the box's centre),\n"
+      "just far enough to see the whole box.\n"
       "\n"
       "Examples:\n"
       "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
@@ -409,6 +434,7 @@ int run(int argc, char** argv) {
       "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
       "  rangecast-render --equation \"x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3\" -o quartic.png\n"
       "  rangecast-render --equation \"sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)\" --box -3,3\n"
+      "  rangecast-render --equation @models/colonnade.vm --box -1,1   a model file\n"
       "\n"
       "The defaults are the fastest configuration that proves its hits: reduced\n"
       "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
@@ -426,7 +452,8 @@ int run(int argc, char** argv) {
                              ->capture_default_str();
   auto* equation_option =
       app.add_option("--equation", s.equation,
-                     "Render h(x, y, z) = 0 for this equation (syntax below) instead of a Table "
+                     "Render h(x, y, z) = 0 for this equation (syntax below), or @FILE for the "
+                     "model in FILE (Fidget's .vm format if it ends in .vm), instead of a Table "
                      "1 surface")
           ->excludes(surface_option);
   app.add_option("--box", s.box,

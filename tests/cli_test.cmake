@@ -4,11 +4,13 @@
 # the valid choices where there are choices, the column in an equation or a
 # list of numbers), nothing on stdout, no file written. A good run: exit 0,
 # readable images of the right size, no ".partial" files left. --equation
-# with its box and camera, defaulted and given. --list: nine lines with
-# equations, each of which --equation renders. --help: exit 0. --dry-run:
-# its estimate of the peak memory, checked against the peak resident size
-# of real runs in every mode. SIGINT and SIGTERM in a write: no partial file,
-# death by the signal. The progress line on a terminal.
+# with its box and camera, defaulted and given, and from a file (@FILE: a .vm
+# model, or the equation syntax with names; errors with line and column).
+# --list: nine lines with equations, each of which --equation renders.
+# --help: exit 0. --dry-run: its estimate of the peak memory, checked against
+# the peak resident size of real runs in every mode. SIGINT and SIGTERM in a
+# write: no partial file, death by the signal. The progress line on a
+# terminal.
 cmake_minimum_required(VERSION 3.20)
 
 foreach(var RENDER WORK)
@@ -339,6 +341,43 @@ if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/g.exr"
 else()
   message(STATUS "ok   equation raa run: a given box, an EXR")
 endif()
+
+# --equation @FILE: models/colonnade.vm (Fidget's .vm format, by its name), and
+# a model in the equation syntax; a mistake in a file names the file, line
+# and column.
+fresh_work()
+execute_process(COMMAND "${RENDER}" --equation "@${CMAKE_CURRENT_LIST_DIR}/../models/colonnade.vm"
+  --box -1,1 --size 16 -o c.png
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/c.png"
+    OR NOT out MATCHES "^equation +raa .* hits +[1-9][0-9]* ")
+  fail("model file run: exit ${rc}, stdout [${out}], stderr [${err}]")
+else()
+  message(STATUS "ok   model file run: models/colonnade.vm")
+endif()
+set(models "${WORK}-models")
+file(MAKE_DIRECTORY "${models}")
+file(WRITE "${models}/drilled.txt" "# a sphere drilled along its axes\nball = x^2 + y^2 + z^2 - 1\n"
+  "drill = min(y^2 + z^2, z^2 + x^2, x^2 + y^2)\nmax(ball, 0.25 - drill)\n")
+file(WRITE "${models}/bad.txt" "r = x^2 + y^2\nr + w\n")
+file(WRITE "${models}/bad.vm" "x var-x\n_1 tan x\n")
+fresh_work()
+execute_process(COMMAND "${RENDER}" --equation "@${models}/drilled.txt" --size 8 -q
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/equation.png")
+  fail("equation file run: exit ${rc}, stdout [${out}], stderr [${err}]")
+else()
+  message(STATUS "ok   equation file run: names and comments")
+endif()
+expect_usage_error("bad equation file"
+  "--equation @.*/bad\\.txt: unknown name 'w' .* at line 2, column 5$"
+  --equation "@${models}/bad.txt" --size 8)
+expect_usage_error("bad .vm file"
+  "--equation @.*/bad\\.vm: unsupported operation 'tan' .* at line 2, column 4$"
+  --equation "@${models}/bad.vm" --size 8)
+expect_usage_error("missing model file" "--equation @missing\\.vm: no such file$"
+  --equation @missing.vm --size 8)
+file(REMOVE_RECURSE "${models}")
 
 # ---- --dry-run and the memory estimate ----
 
