@@ -355,6 +355,17 @@ if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/c.png"
 else()
   message(STATUS "ok   model file run: models/colonnade.vm")
 endif()
+# The same model with the whole tape everywhere: the same hits.
+string(REGEX MATCH "hits +[0-9]+" shrunk_hits "${out}")
+execute_process(COMMAND "${RENDER}" --equation "@${CMAKE_CURRENT_LIST_DIR}/../models/colonnade.vm"
+  --box -1,1 --size 16 --no-shrink -o whole.png
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCH "hits +[0-9]+" whole_hits "${out}")
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/whole.png" OR NOT whole_hits STREQUAL shrunk_hits)
+  fail("--no-shrink run: exit ${rc}, [${whole_hits}] against [${shrunk_hits}], stderr [${err}]")
+else()
+  message(STATUS "ok   --no-shrink: the same ${whole_hits}")
+endif()
 set(models "${WORK}-models")
 file(MAKE_DIRECTORY "${models}")
 file(WRITE "${models}/drilled.txt" "# a sphere drilled along its axes\nball = x^2 + y^2 + z^2 - 1\n"
