@@ -74,7 +74,7 @@ TEST_CASE("every pixel's direction lies within direction_slack of F + u R + v U,
     const glm::dvec3 f = plane.forward, r = plane.right, up = plane.up;
     const auto check_pixel = [&](int i, int j) {
       const double u = plane.u(i), v = plane.v(j);
-      const double slack = detail::direction_slack(f, r, up, std::abs(u), std::abs(v));
+      const double slack = detail::direction_slack(f, r, up)(std::abs(u), std::abs(v));
       REQUIRE(slack < 1e-6);
       const glm::dvec3 dir = plane.direction(u, v);
       const Q forward = Q(dir.x) * Q(f.x) + Q(dir.y) * Q(f.y) + Q(dir.z) * Q(f.z);
@@ -106,18 +106,18 @@ TEST_CASE("every pixel's direction lies within direction_slack of F + u R + v U,
 
 TEST_CASE("direction_slack gives up where its bound does not hold", "[raycast][beams][views]") {
   const glm::dvec3 f(0, 0, 1), r(1, 0, 0), up(0, 1, 0);
-  CHECK(detail::direction_slack(f, r, up, 0, 0) > 0);
+  CHECK(detail::direction_slack(f, r, up)(0, 0) > 0);
   // It grows as (1 + |u| + |v|)^2: a few ulps of the directions' size at 1e3.
-  CHECK(detail::direction_slack(f, r, up, 1e3, 1e3) < 1e-8);
-  CHECK(std::isinf(detail::direction_slack(f, r, up, 1e16, 0)));
+  CHECK(detail::direction_slack(f, r, up)(1e3, 1e3) < 1e-8);
+  CHECK(std::isinf(detail::direction_slack(f, r, up)(1e16, 0)));
   // A basis that is not orthonormal widens it: the defects count.
   const glm::dvec3 skewed = glm::normalize(glm::dvec3(1, 0, 1e-9));
-  CHECK(detail::direction_slack(f, skewed, up, 100, 100) >
-        100 * detail::direction_slack(f, r, up, 100, 100));
+  CHECK(detail::direction_slack(f, skewed, up)(100, 100) >
+        100 * detail::direction_slack(f, r, up)(100, 100));
   // The frames the tile pass serves stay well inside the bound: at its
   // widest, a millionth of the directions' size (about 2^26).
   const double widest = detail::beam_max_plane_coordinate;
-  CHECK(detail::direction_slack(f, r, up, widest, widest) < 1e-6 * widest);
+  CHECK(detail::direction_slack(f, r, up)(widest, widest) < 1e-6 * widest);
 }
 
 TEST_CASE("every end of a ray's box overlap lies in clip_box, for near and far eyes",

@@ -84,24 +84,37 @@ inline constexpr double beam_max_plane_coordinate = 0x1p26;
 ///  - N_k / (N . F) - W_k = (nu_k - W_k (eta + xi)) / (1 + eta + xi), so at
 ///    most sqrt(L) m (kappa + g) / (1 - g), with g = (delta + kappa L) m.
 /// The slack grows as m^2: a 179-degree view's corners have m near 230.
-inline double direction_slack(const glm::dvec3& f, const glm::dvec3& r, const glm::dvec3& up,
-                              double max_u, double max_v) noexcept {
+/// (A class: the basis' part, delta and L, is enclosed once per frame's
+/// basis; each tile then pays for m alone.)
+class direction_slack {
+public:
+  direction_slack(const glm::dvec3& f, const glm::dvec3& r, const glm::dvec3& up) noexcept {
+    const auto dot = [](const glm::dvec3& a, const glm::dvec3& b) {
+      return safe(a.x) * safe(b.x) + safe(a.y) * safe(b.y) + safe(a.z) * safe(b.z);
+    };
+    const auto magnitude = [](const safe& x) { return std::max(-x.lower(), x.upper()); };
+    const safe ff = dot(f, f), rr = dot(r, r), uu = dot(up, up);
+    const safe delta(std::max({magnitude(ff - 1.0), magnitude(dot(f, r)), magnitude(dot(f, up))}));
+    l_ = safe(std::max({ff.upper(), rr.upper(), uu.upper()}));
+    const safe unit_roundoff(std::numeric_limits<double>::epsilon() / 2);
+    const safe gamma3 = 3.0 * unit_roundoff / (1.0 - 3.0 * unit_roundoff);
+    kappa_ = (1.0 + unit_roundoff) * gamma3 + unit_roundoff;
+    per_m_ = delta + kappa_ * l_;
+    root_l_ = sqrt(l_);
+  }
+
+  /// The slack for every pixel with |u| <= max_u and |v| <= max_v.
+  double operator()(double max_u, double max_v) const noexcept {
+    const safe m = 1.0 + safe(std::abs(max_u)) + safe(std::abs(max_v));
+    const safe g = per_m_ * m;
+    if (!(g.upper() < 0.25)) return std::numeric_limits<double>::infinity();
+    return (root_l_ * m * (kappa_ + g) / (1.0 - g)).upper();
+  }
+
+private:
   using safe = interval<double>;
-  const auto dot = [](const glm::dvec3& a, const glm::dvec3& b) {
-    return safe(a.x) * safe(b.x) + safe(a.y) * safe(b.y) + safe(a.z) * safe(b.z);
-  };
-  const auto magnitude = [](const safe& x) { return std::max(-x.lower(), x.upper()); };
-  const safe ff = dot(f, f), rr = dot(r, r), uu = dot(up, up);
-  const safe delta(std::max({magnitude(ff - 1.0), magnitude(dot(f, r)), magnitude(dot(f, up))}));
-  const safe l(std::max({ff.upper(), rr.upper(), uu.upper()}));
-  const safe unit_roundoff(std::numeric_limits<double>::epsilon() / 2);
-  const safe gamma3 = 3.0 * unit_roundoff / (1.0 - 3.0 * unit_roundoff);
-  const safe kappa = (1.0 + unit_roundoff) * gamma3 + unit_roundoff;
-  const safe m = 1.0 + safe(std::abs(max_u)) + safe(std::abs(max_v));
-  const safe g = (delta + kappa * l) * m;
-  if (!(g.upper() < 0.25)) return std::numeric_limits<double>::infinity();
-  return (sqrt(l) * m * (kappa + g) / (1.0 - g)).upper();
-}
+  safe l_, kappa_, per_m_, root_l_; // L, kappa, delta + kappa L, sqrt(L)
+};
 
 /// A rectangle of pixels [i0, i1) x [j0, j1).
 struct pixel_tile {
@@ -181,8 +194,8 @@ public:
   beam_pass(const H& h, const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& right,
             const glm::dvec3& up, const double* u, const double* v, const box* clip, bool narrowing,
             const beam_settings& settings, tape_leaf* shrink = nullptr)
-      : h_(h), eye_(eye), f_(forward), r_(right), up_(up), u_(u), v_(v), clip_(clip),
-        narrowing_(narrowing), settings_(settings), shrink_(shrink) {}
+      : h_(h), eye_(eye), f_(forward), r_(right), up_(up), slack_(forward, right, up), u_(u), v_(v),
+        clip_(clip), narrowing_(narrowing), settings_(settings), shrink_(shrink) {}
 
   /// Runs the pass over the pixels of `top`, whose rays are `rays` (row-major
   /// within top), setting each ray's front, level and shared cost, and calls
@@ -471,8 +484,7 @@ private:
     r.v = safe(v_[t.j1 - 1], v_[t.j0]);
     // The pixels' unit directions, divided by their forward parts, lie this
     // close to F + u R + v U: the rounding of forming and normalizing them.
-    r.slack = direction_slack(f_, r_, up_, std::max(-r.u.lower(), r.u.upper()),
-                              std::max(-r.v.lower(), r.v.upper()));
+    r.slack = slack_(std::max(-r.u.lower(), r.u.upper()), std::max(-r.v.lower(), r.v.upper()));
     if constexpr (interval_number<B>) {
       const B bu(r.u.lower(), r.u.upper()), bv(r.v.lower(), r.v.upper()), margin(-r.slack, r.slack);
       for (int a = 0; a < 3; ++a)
@@ -557,6 +569,7 @@ private:
 
   const H& h_;
   glm::dvec3 eye_, f_, r_, up_;
+  direction_slack slack_;
   const double* u_;
   const double* v_;
   const box* clip_;
