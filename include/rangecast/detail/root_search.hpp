@@ -547,7 +547,11 @@ public:
     auto& stack = stack_;
     const auto t_symbol = t_symbol_;
     while (!stack.empty()) {
-      auto [lo, hi, level] = stack.pop();
+      // Plain variables, not a structured binding: the lambdas below read
+      // them, which Clang allows from version 16 on only.
+      const auto piece = stack.pop();
+      T lo = piece.lo, hi = piece.hi;
+      const std::uint32_t level = piece.level;
       if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
         stack = {};
         return root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget};
