@@ -43,15 +43,27 @@ target_include_directories(rangecast INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
+# The installed package always has rangecast::raycast (headers only; its
+# config finds GLM where it is used). In this build tree the target exists
+# only when GLM is found: without GLM, a target that links it is refused at
+# configure time, after the message below says why.
 find_package(glm QUIET)
 add_library(rangecast_raycast INTERFACE)
-add_library(rangecast::raycast ALIAS rangecast_raycast)
 set_target_properties(rangecast_raycast PROPERTIES EXPORT_NAME raycast)
-target_link_libraries(rangecast_raycast INTERFACE rangecast glm::glm)
+if(TARGET glm::glm)
+  add_library(rangecast::raycast ALIAS rangecast_raycast)
+  target_link_libraries(rangecast_raycast INTERFACE rangecast glm::glm)
+else()
+  target_link_libraries(rangecast_raycast INTERFACE rangecast $<INSTALL_INTERFACE:glm::glm>)
+  message(STATUS "rangecast: GLM not found: rangecast::raycast (scene.hpp, raycast.hpp, "
+    "surfaces.hpp) is not defined in this build; it is installed all the same (Debian: libglm-dev)")
+endif()
 
 # Warnings for our own targets only; users choose their own.
 add_library(rangecast_warnings INTERFACE)
-target_compile_options(rangecast_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(rangecast_warnings INTERFACE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic>"
+  $<$<CXX_COMPILER_ID:MSVC>:/W4>)
 
 if(rangecast_is_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

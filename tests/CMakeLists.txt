@@ -99,8 +99,9 @@ endif()
 # number types' tests at -O2 for AVX2 + FMA (GCC fuses a*b + c from -O2 up
 # only, so the contraction check below needs at least that).
 set(RANGECAST_TEST_OPTIMIZATION -O1 CACHE STRING
-  "The tests' optimisation flag in Release builds (the native preset: -O2)")
-target_compile_options(rangecast_tests PRIVATE $<$<CONFIG:Release>:${RANGECAST_TEST_OPTIMIZATION}>)
+  "The tests' optimisation flag in Release builds with GCC or Clang (the native preset: -O2)")
+target_compile_options(rangecast_tests PRIVATE
+  $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang,AppleClang>>:${RANGECAST_TEST_OPTIMIZATION}>)
 # The native preset says the compiler fuses a*b + c there; rounding_test
 # checks that it did, so that preset cannot quietly stop testing contraction.
 option(RANGECAST_TEST_EXPECT_CONTRACTION "The tests assert that a*b + c compiles to a fused multiply-add" OFF)
@@ -129,7 +130,8 @@ if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
 else()
   target_sources(rangecast_tests PRIVATE catch_main.cpp)
   target_link_libraries(rangecast_tests PRIVATE Catch2::Catch2)
-  set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+  set_source_files_properties(catch_main.cpp PROPERTIES
+    COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-sanitize=all>)
 endif()
 
 foreach(name cost IN ZIP_LISTS rangecast_test_names rangecast_test_costs)

@@ -4,7 +4,8 @@
 #    their parts off) installs with CMake alone;
 # 2. from that prefix and from BUILD_DIR's install, and through
 #    add_subdirectory, consumers build and run: one that uses only the number
-#    types on a machine without GLM, one that renders;
+#    types on a machine without GLM, one that renders; add_subdirectory
+#    without GLM refuses the one that renders, saying why;
 # 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason;
 # 4. a callable of the wrong shape is refused at the call, in one error.
 set(work ${BUILD_DIR}/package-check)
@@ -51,6 +52,16 @@ foreach(mode bare-prefix prefix add_subdirectory no-glm)
   endif()
   message(STATUS "consumer via ${mode}: ok")
 endforeach()
+# Without GLM, add_subdirectory defines no rangecast::raycast: a consumer
+# that renders is refused when configured, after rangecast said why.
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package -B ${work}/no-glm-subdirectory
+  -G Ninja -DRANGECAST_SOURCE_DIR=${SOURCE_DIR} -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT out MATCHES "GLM not found: rangecast::raycast [^\n]* is not defined"
+   OR NOT err MATCHES "rangecast::raycast[ \n]+but the target was not found")
+  message(FATAL_ERROR "add_subdirectory without GLM: expected rangecast::raycast undefined, and why:\n${out}\n${err}")
+endif()
+message(STATUS "add_subdirectory without GLM refuses rangecast::raycast: ok")
 
 # 3. Flags that break enclosures are refused at compile time, with the reason.
 file(WRITE ${work}/fast.cpp "#include <rangecast/interval.hpp>\nint main() {}\n")
