@@ -25,15 +25,18 @@ using namespace rangecast;
 namespace {
 
 const auto good_f = [](auto t) { return sqr(t) - 2.0; };
-const auto two_args = [](auto x, auto y) { return x * y; };
-const auto good_h = [](const auto& x, const auto& y, const auto& z) {
-  return sqr(x) + sqr(y) + sqr(z) - 1.0;
-};
-const auto one_arg_h = [](const auto& x) { return x; };
 
 } // namespace
 
 TEST_CASE("the concepts accept what the library runs on and refuse the rest", "[headers]") {
+  // Local: at namespace scope, Clang warns that callables used only in
+  // decltype are unneeded (-Wunneeded-internal-declaration).
+  const auto two_args = [](auto x, auto y) { return x * y; };
+  const auto good_h = [](const auto& x, const auto& y, const auto& z) {
+    return sqr(x) + sqr(y) + sqr(z) - 1.0;
+  };
+  const auto one_arg_h = [](const auto& x) { return x; };
+
   STATIC_REQUIRE(interval_number<interval<double>>);
   STATIC_REQUIRE(interval_number<interval<float, rounding::none>>);
   STATIC_REQUIRE_FALSE(interval_number<double>);

@@ -75,7 +75,8 @@ struct crossing {
   ld t, slope;
 };
 void roots_of(const std::array<ld, 3>& p, double t0, double t1, std::vector<crossing>& out) {
-  const auto [alpha, beta, gamma] = p;
+  // Not a structured binding: Clang 14's lambdas cannot capture one.
+  const ld alpha = p[0], beta = p[1], gamma = p[2];
   const auto keep = [&](ld t) {
     if (t >= t0 && t <= t1) out.push_back({t, std::abs(2 * alpha * t + beta)});
   };

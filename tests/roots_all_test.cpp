@@ -77,7 +77,8 @@ TEMPLATE_LIST_TEST_CASE("every method and type agrees on the first root", "[root
   // A torus (R = 1, r = 1/2) hit by a ray from (-3, 0.1, 0.2) along x.
   const auto torus_ray = [](auto t) {
     using T = scalar_t<decltype(t)>;
-    const auto x = t - 3, y2 = T(0.01), z2 = T(0.04);
+    const auto x = t - 3;
+    const T y2 = 0.01, z2 = 0.04;
     return sqr(sqr(x) + (y2 + z2 + T(0.75))) - 4 * (sqr(x) + y2);
   };
   struct task {

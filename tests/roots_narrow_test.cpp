@@ -424,7 +424,8 @@ void check_narrow(const X& form, typename X::symbol_type s, double lo, double hi
   ++tally.cases;
   ++(kept ? tally.kept : tally.excluded);
   const auto [m, radius] = center_radius(lo, hi);
-  const auto fail = [&](const char* what, const std::string& note = {}) {
+  // Copied in by name: Clang 14's lambdas cannot capture structured bindings.
+  const auto fail = [&, m = m, radius = radius](const char* what, const std::string& note = {}) {
     ++tally.violations;
     FAIL_CHECK(label << ": " << what << ": lo " << hex(lo) << ", hi " << hex(hi) << ", f0 "
                      << hex(l.f0) << ", f1 " << hex(l.f1) << ", R " << hex(l.r) << " -> "

@@ -98,7 +98,10 @@ foreach(call FIRST_ROOT ALL_ROOTS RENDER_X RENDER_ROUNDING RENDER)
     ${work}/shape.cpp RESULT_VARIABLE rc ERROR_VARIABLE err)
   string(REGEX MATCHALL "error:" errors "${err}")
   list(LENGTH errors count)
-  if(rc EQUAL 0 OR NOT count EQUAL 1 OR NOT err MATCHES "static assertion failed: rangecast::")
+  # GCC: "static assertion failed: rangecast::..."; Clang 14 quotes the
+  # message after the requirement, later Clangs put it after a colon.
+  if(rc EQUAL 0 OR NOT count EQUAL 1
+     OR NOT err MATCHES "static(_assert| assertion) failed[^\n]*(: |\")rangecast::[a-z_]+(<X>)?: ")
     message(FATAL_ERROR "${call} with a two-argument callable: expected one error from rangecast, got ${count}:\n${err}")
   endif()
 endforeach()
