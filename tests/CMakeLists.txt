@@ -96,8 +96,9 @@ endif()
 # half of -O3's time and two thirds of -O2's. Optimised code is tested all
 # the same: the ray casters the catalog and beam tests render with are the
 # renderer's (rangecast_catalog, -O3), and the native preset builds the
-# number types' tests at -O2 for AVX2 + FMA (GCC fuses a*b + c from -O2 up
-# only, so the contraction check below needs at least that).
+# number types' tests with Clang at -O2 for AVX2 + FMA (-ffp-contract=fast
+# fuses a*b + c only in optimised code: Clang's from -O1 up, GCC's from -O2,
+# so the contraction check below needs that much).
 set(RANGECAST_TEST_OPTIMIZATION -O1 CACHE STRING
   "The tests' optimisation flag in Release builds with GCC or Clang (the native preset: -O2)")
 target_compile_options(rangecast_tests PRIVATE
