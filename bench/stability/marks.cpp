@@ -3,7 +3,10 @@
 
 // GCC 12 at -O3 takes images::write_image's "." + stem for an overlapping
 // copy (its bug 105329): a false warning, in a header that is not ours.
+// Clang has no -Wrestrict, and would warn of the unknown group.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include "images.hpp"
 
 namespace stability {
