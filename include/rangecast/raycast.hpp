@@ -126,10 +126,10 @@ struct render_options {
   /// casts every ray from its box entry, as the paper does. Views within
   /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
   bool beams = true;
-  /// With beams, a surface with a tape (a parsed expression) is run per
-  /// tile on its tape shrunk to the tile: each min and max decided there
-  /// replaced by its winner (tape.hpp). The same roots; false runs the
-  /// whole tape everywhere, for comparison.
+  /// A surface with a tape (a parsed expression) runs it shrunk per region:
+  /// each min and max decided there replaced by its winner (tape.hpp), per
+  /// leaf tile with beams and per piece of every ray's search. The same
+  /// roots; false runs the whole tape everywhere, for comparison.
   bool shrink_tapes = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
@@ -249,14 +249,13 @@ struct along_ray<tape_ref> {
   glm::dvec3 origin, dir;
   // The version of the tape selected, by its level (root_search): state of
   // one search, as along_ray is.
-  mutable const tape* current = nullptr;
+  mutable const tape* current = h.code;
   mutable std::uint32_t level = 0;
   mutable bool recorded = false;
 
   template <class V>
   auto operator()(const V& t) const {
-    const tape& code = current ? *current : *h.code;
-    return code(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
+    return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
   }
   void select(std::uint32_t k) const {
     level = k;
@@ -265,10 +264,10 @@ struct along_ray<tape_ref> {
   }
   template <class V>
   V recording(const V& t) const {
-    const tape& code = current ? *current : *h.code;
-    if (!h.pieces || code.choices() == 0) return (*this)(t);
+    if (!h.pieces || current->choices() == 0) return (*this)(t);
     recorded = true;
-    return code(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z, h.pieces->record);
+    return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z,
+                      h.pieces->record);
   }
   std::uint32_t shrunk_level() const {
     if (!recorded || h.pieces->record.decided == 0) return level;
@@ -536,7 +535,9 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
   parallel_for(
       std::size_t(o.height), o.threads,
       [&](std::size_t row, unsigned worker) {
-        const H surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        // A reference: for a tape a temporary ref, for any other h h itself,
+        // not a copy per row.
+        const H& surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
         const int j = int(row);
         for (int i = 0; i < o.width; ++i) {
           const glm::dvec3 dir = job.plane.direction(i, j);
@@ -608,7 +609,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         const auto ray = [&](int i, int j) -> const beam_ray& {
           return rays[std::size_t(j - j0) * std::size_t(top.width()) + std::size_t(i - i0)];
         };
-        const H surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        const H& surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
@@ -646,18 +647,16 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   std::vector<root_stats> stats;
   // A surface with a tape is cast through a reference to it, so that its
   // tape shrunk per tile is the same type: one ray caster either way.
-  if constexpr (tape_surface<H>) {
-    const tape_ref code{&h.as_tape()};
+  const auto cast = [&](const auto& surface, bool shrink) {
     if (!o.beams || !beams_serve(job.plane))
-      cast_rows<X>(code, job, stats, o.shrink_tapes);
+      cast_rows<X>(surface, job, stats, shrink);
     else
-      cast_tiles<X>(code, job, stats, o.shrink_tapes);
-  } else {
-    if (!o.beams || !beams_serve(job.plane))
-      cast_rows<X>(h, job, stats, false);
-    else
-      cast_tiles<X>(h, job, stats, false);
-  }
+      cast_tiles<X>(surface, job, stats, shrink);
+  };
+  if constexpr (tape_surface<H>)
+    cast(tape_ref{&h.as_tape()}, o.shrink_tapes);
+  else
+    cast(h, false);
   sum_up(out, stats);
   out.totals.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

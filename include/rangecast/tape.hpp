@@ -8,10 +8,11 @@
 // max, which side won outright there (its range wholly below, or above, the
 // other's); shrink() then gives the tape h is on that region: each decided
 // min or max replaced by its winner and every instruction only the losers
-// read dropped, its slots numbered anew. Sub-regions (a tile's quarters, its
-// pixels' rays) run the short tape and may shrink it further: a union of
-// 512 balls runs the few balls near a tile. The idea is Fidget's and
-// libfive's, for voxel tiles; here it goes along rays and through beams.
+// read dropped, its slots numbered anew. Its sub-regions (the pieces a root
+// search splits off) run the short tape and may shrink it further, so that
+// a union of many balls runs, near a ray's root, the few balls close to it.
+// The idea is Fidget's and libfive's, for voxel tiles; here it goes along
+// rays and through beams (raycast.hpp).
 //
 // What a shrunk tape computes: on its region, the same real function as its
 // parent (a decided min(a, b) is a there); a number type's enclosure of it

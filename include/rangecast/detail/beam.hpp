@@ -169,19 +169,19 @@ struct beam_settings {
 };
 
 /// What one thread keeps to shrink tapes per leaf tile: the tapes of its
-/// pixels' first pieces and of the rest of their rays, and the buffers of recording and shrinking,
-/// grown once and reused for every tile.
+/// pixels' first pieces and of the rest of their rays, reused for every
+/// tile. (Recording and shrinking work in the buffers of the tape_ref's
+/// pieces, which the pixels' searches use after.)
 struct tape_leaf {
   tape first, rest;
-  tape_record record;
-  tape_scratch scratch;
 };
 
 /// The tile pass of one top-level tile: B is the number type of the chunk
-/// inclusions, H the surface. With H a tape_ref and `shrink` given, each
-/// leaf tile evaluates the chunk its pixels' first pieces span once more,
-/// recording which side of each min and max wins there, and those pieces
-/// run the tape shrunk to it. (Shrinking to each tile's whole frustum
+/// inclusions, H the surface. With H a tape_ref that has pieces and `shrink`
+/// given, each leaf tile evaluates once more the chunk its pixels' first
+/// pieces span, and the chunk of the rest of their rays, recording which
+/// side of each min and max wins there, and those parts of the searches
+/// run the tape shrunk to each. (Shrinking to each tile's whole frustum
 /// ahead, at every level, was measured too: over so long a region little
 /// is decided, and it cost more than it saved on unions of 64 balls.)
 template <class B, class H>
@@ -199,9 +199,9 @@ public:
 
   /// Runs the pass over the pixels of `top`, whose rays are `rays` (row-major
   /// within top), setting each ray's front, level and shared cost, and calls
-  /// leaf(tile, first, h) for each tile that hands its pixels over: their
-  /// searches run `first` (h, or its tape shrunk there) on their first
-  /// pieces and h on the rest. Returns the number of chunk inclusions
+  /// leaf(tile, first, rest) for each tile that hands its pixels over:
+  /// their searches run `first` on their first pieces and `rest` on the
+  /// rest of their rays (each h, or its tape shrunk there). Returns the number of chunk inclusions
   /// evaluated.
   template <class Leaf>
   std::size_t run(const pixel_tile& top, std::span<beam_ray> rays, Leaf&& leaf) {
@@ -295,7 +295,7 @@ private:
       const H *first = &h_, *rest = &h_;
       [[maybe_unused]] std::conditional_t<shrinkable, tape_ref, char> first_tape{}, rest_tape{};
       if constexpr (shrinkable)
-        if (shrink_ && !done && h_.code->choices() > 0) {
+        if (shrink_ && h_.pieces && !done && h_.code->choices() > 0) {
           using part = beam_ray::remainder;
           first = shrink_to_part(
               t, rays,
@@ -350,9 +350,10 @@ private:
       }
     const auto p = chunk_point(rays, lo, hi);
     if (!p) return &h_;
-    (void)(*h_.code)((*p)[0], (*p)[1], (*p)[2], shrink_->record);
-    if (shrink_->record.decided == 0) return &h_;
-    h_.code->shrink(shrink_->record, into, shrink_->scratch);
+    tape_pieces& buffers = *h_.pieces;
+    (void)(*h_.code)((*p)[0], (*p)[1], (*p)[2], buffers.record);
+    if (buffers.record.decided == 0) return &h_;
+    h_.code->shrink(buffers.record, into, buffers.scratch);
     shrunk = {&into, h_.pieces};
     return &shrunk;
   }
