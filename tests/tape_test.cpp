@@ -215,9 +215,9 @@ TEST_CASE("shrinking: known answers", "[tape]") {
   SECTION("the buffers are reused: shrinking again allocates nothing more") {
     const expression h = parse("min(sqrt(x^2 + y^2 + z^2) - 1, sqrt((x - 4)^2 + y^2 + z^2) - 1)");
     shrink(h, iv(1.5, 2.5), iv(-0.5, 0.5), iv(-0.5, 0.5)); // the longest: buffers at full size
-    const std::size_t capacity = scratch.nodes.capacity();
+    const std::size_t capacity = scratch.renamed.capacity();
     shrink(h, iv(-0.5, 0.5), iv(-0.5, 0.5), iv(-0.5, 0.5));
     shrink(h, iv(1.5, 2.5), iv(-0.5, 0.5), iv(-0.5, 0.5));
-    CHECK(scratch.nodes.capacity() == capacity);
+    CHECK(scratch.renamed.capacity() == capacity);
   }
 }

@@ -432,42 +432,63 @@ inline void sum_up(frame& out, const std::vector<root_stats>& stats) {
 
 namespace detail {
 
-/// Both passes' last step for one pixel: its own search on [t0, t1], then
-/// depth, status, normal and colour. `shared` is what the tile pass spent on
-/// it (0 without beams).
-/// The search runs on [t0, t_mid] first, then on [t_mid, t1] if that held
-/// no root: the same first root, but a short first piece lets narrowing
-/// converge at once where the tile pass left the front near the surface.
-/// `first` is h on the first piece (h itself, or its tape shrunk there).
+/// Both passes' last step for one pixel: its own search, part of its ray
+/// by part, front to back, then depth, status, normal and colour. A short
+/// first part lets narrowing converge at once where the tile pass left the
+/// front near the surface; the tile pass hands the later parts over with
+/// the surface shrunk to each.
 template <class X, class H>
-void cast_pixel(const H& first, const H& h, const scene& s, const root_options& ro, frame& out,
-                std::size_t k, const glm::dvec3& dir, double t0, double t_mid, double t1,
-                double shared, root_stats& stats) {
-  if (!(t0 <= t1)) {
-    out.cost[k] = float(shared);
-    return;
+class pixel_search {
+public:
+  /// `shared`: what the tile pass spent on the pixel (0 without beams).
+  pixel_search(const scene& s, const root_options& ro, frame& out, std::size_t k,
+               const glm::dvec3& dir, double shared) noexcept
+      : s_(s), ro_(ro), out_(out), k_(k), dir_(dir), shared_(shared) {}
+
+  /// Searches [lo, hi] with h, if the parts before held no root: false
+  /// once one has (the pixel is drawn, with h's normal). The parts must
+  /// come front to back, every t between them proven to hold no root.
+  bool search(const H& h, double lo, double hi) {
+    if (!pending_) return false;
+    lo = std::max(lo, searched_);
+    if (!(lo <= hi) || (hi <= searched_ && started_)) return true;
+    started_ = true;
+    searched_ = hi;
+    root_options left = ro_;
+    left.max_evaluations -= std::min(left.max_evaluations, stats_.inclusion_evaluations());
+    auto result = cast_ray<X>(h, s_.view.eye, dir_, lo, hi, left);
+    stats_ += result.stats;
+    if (!result.root) return true;
+    pending_ = false;
+    const double t = result.root->t;
+    out_.status[k_] = pixel_status(1 + int(result.root->status));
+    out_.depth[k_] = t;
+    const glm::dvec3 p = s_.view.eye + t * dir_;
+    const auto normal = surface_normal(h, p);
+    out_.singular[k_] = !normal;
+    out_.color[k_] = glm::vec3(shade(s_, normal.value_or(-dir_), dir_));
+    return false;
   }
-  auto result = cast_ray<X>(first, s.view.eye, dir, t0, t_mid, ro);
-  const H* found_by = &first;
-  if (!result.root && t_mid < t1) {
-    const root_stats first_stats = result.stats;
-    root_options rest = ro;
-    rest.max_evaluations -= std::min(rest.max_evaluations, first_stats.inclusion_evaluations());
-    result = cast_ray<X>(h, s.view.eye, dir, t_mid, t1, rest);
-    result.stats += first_stats;
-    found_by = &h;
+  void share(double cost) noexcept { shared_ += cost; }
+  void stop() noexcept { pending_ = false; }
+  bool pending() const noexcept { return pending_; }
+  /// The pixel's cost, and its evaluations added to `stats`.
+  void finish(root_stats& stats) const {
+    stats += stats_;
+    out_.cost[k_] = float(shared_ + double(stats_.inclusion_evaluations()));
   }
-  stats += result.stats;
-  out.cost[k] = float(shared + double(result.stats.inclusion_evaluations()));
-  if (!result.root) return;
-  const double t = result.root->t;
-  out.status[k] = pixel_status(1 + int(result.root->status));
-  out.depth[k] = t;
-  const glm::dvec3 p = s.view.eye + t * dir;
-  const auto normal = surface_normal(*found_by, p);
-  out.singular[k] = !normal;
-  out.color[k] = glm::vec3(shade(s, normal.value_or(-dir), dir));
-}
+
+private:
+  const scene& s_;
+  const root_options& ro_;
+  frame& out_;
+  std::size_t k_;
+  glm::dvec3 dir_;
+  double shared_;
+  root_stats stats_{};
+  double searched_ = -std::numeric_limits<double>::infinity();
+  bool pending_ = true, started_ = false;
+};
 
 /// The ray's search domain: its overlap with the box, or the paper's [0, T].
 /// False, and t0 and t1 untouched, when there is none.
@@ -543,9 +564,11 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
           const glm::dvec3 dir = job.plane.direction(i, j);
           double t0, t1;
           if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
-          cast_pixel<X>(surface, surface, job.s, job.ro, job.out,
-                        std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir, t0, t1, t1,
-                        0.0, stats[worker]);
+          pixel_search<X, H> pixel(job.s, job.ro, job.out,
+                                   std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir,
+                                   0.0);
+          pixel.search(surface, t0, t1);
+          pixel.finish(stats[worker]);
         }
       },
       o.progress);
@@ -574,6 +597,72 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
     }
 }
 
+/// What the tile pass hands its leaf tiles' pixels to (beam_pass::run):
+/// their searches, part by part.
+template <class X, class H>
+struct leaf_caster {
+  const frame_job& job;
+  const pixel_tile& top;
+  std::vector<beam_ray>& rays;
+  std::vector<pixel_search<X, H>>& searches; // the tile's, row-major
+  root_stats& stats;
+
+  beam_ray& ray(int i, int j) const {
+    return rays[std::size_t(j - top.j0) * std::size_t(top.width()) + std::size_t(i - top.i0)];
+  }
+  /// Each active pixel of t searches from its front to its reach.
+  bool first(const pixel_tile& t, const H& h) {
+    searches.clear();
+    bool pending = false;
+    for (int j = t.j0; j < t.j1; ++j)
+      for (int i = t.i0; i < t.i1; ++i) {
+        const beam_ray& r = ray(i, j);
+        if (!r.active()) continue;
+        searches.emplace_back(job.s, job.ro, job.out,
+                              std::size_t(j) * std::size_t(job.o.width) + std::size_t(i), r.dir,
+                              r.shared);
+        const beam_ray::remainder rest = r.rest();
+        if (rest.empty())
+          searches.back().stop(); // the tile proved the whole ray empty
+        else
+          pending = searches.back().search(h, rest.from, rest.first_end) || pending;
+      }
+    return pending;
+  }
+  /// The pixels without a root search the depths [lo, hi], cut to their rays.
+  bool next(const pixel_tile& t, const H& h, double lo, double hi, std::size_t cost) {
+    share(cost);
+    bool left = false;
+    std::size_t n = 0;
+    for (int j = t.j0; j < t.j1; ++j)
+      for (int i = t.i0; i < t.i1; ++i) {
+        const beam_ray& r = ray(i, j);
+        if (!r.active()) continue;
+        pixel_search<X, H>& p = searches[n++];
+        if (!p.pending()) continue;
+        // Depth to t, rounded outward (infinite ends: the whole ray that way).
+        const double from = std::isinf(lo) ? lo : (interval<double>(lo) / r.forward).lower(),
+                     to = std::isinf(hi) ? hi : (interval<double>(hi) / r.forward).upper();
+        left = p.search(h, from, std::min(to, r.t1)) || left;
+      }
+    return left;
+  }
+  void finish(const pixel_tile&, std::size_t cost) {
+    share(cost);
+    for (const auto& p : searches)
+      p.finish(stats);
+  }
+  /// Tile inclusions made for the pixels without a root: theirs.
+  void share(std::size_t cost) {
+    if (cost == 0) return;
+    std::size_t pending = 0;
+    for (const auto& p : searches)
+      pending += p.pending();
+    for (auto& p : searches)
+      if (p.pending()) p.share(double(cost) / double(pending));
+  }
+};
+
 /// With beams: tiles go to whichever thread is free; the tile pass, then
 /// each pixel's own search from its front, with the surface the pass hands
 /// over (h, or h's tape shrunk to the pixel's tile). Tiles are fixed by the
@@ -595,7 +684,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   stats.resize(workers);
   std::vector<std::size_t> tile_evaluations(workers);
   std::vector<std::vector<beam_ray>> buffers(workers);
-  std::vector<tape_leaf> leaves(shrink ? workers : 0);
+  std::vector<tile_tapes> tapes(shrink ? workers : 0);
+  std::vector<std::vector<pixel_search<X, H>>> searches(workers);
   std::vector<tape_pieces> pieces(shrink ? workers : 0);
   using B = beam_number_t<X>;
   parallel_for(
@@ -613,18 +703,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
-                             shrink ? &leaves[worker] : nullptr);
-        const auto cast_leaf = [&](const pixel_tile& t, const H& first, const H& rest_of_ray) {
-          for (int j = t.j0; j < t.j1; ++j)
-            for (int i = t.i0; i < t.i1; ++i) {
-              const beam_ray& r = ray(i, j);
-              if (!r.active()) continue;
-              const beam_ray::remainder rest = r.rest();
-              cast_pixel<X>(first, rest_of_ray, job.s, job.ro, job.out,
-                            std::size_t(j) * std::size_t(o.width) + std::size_t(i), r.dir,
-                            rest.from, rest.first_end, rest.to, r.shared, stats[worker]);
-            }
-        };
+                             shrink ? &tapes[worker] : nullptr);
+        leaf_caster<X, H> cast_leaf{job, top, rays, searches[worker], stats[worker]};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)

@@ -125,6 +125,10 @@ struct tape_node {
 /// One step of the compiled tape: operands and result are slots.
 struct tape_instruction {
   tape_op op;
+  /// Defined wherever its operands are, whatever their enclosures say: the
+  /// operand of sqrt or log, a divisor, is of a sign that holds by the
+  /// tape's construction (sqrt of a sum of squares).
+  bool total = false;
   std::uint32_t out, a, b;
   int n;
   double c;
@@ -187,10 +191,66 @@ struct tape_record {
 
 /// The buffers shrink() works in, kept by the caller for the same reason.
 struct tape_scratch {
-  std::vector<tape_node> nodes;
   std::vector<std::uint32_t> alias, renamed, last_use, slot, free;
-  std::vector<std::uint8_t> live;
+  std::vector<std::uint8_t> live, sign;
 };
+
+/// What the tape's construction alone says of a value's sign, for every x,
+/// y and z: nothing, >= 0 or > 0 (in the reals: rounding is the
+/// enclosures' business, not this).
+inline constexpr std::uint8_t any_sign = 0, non_negative = 1, positive = 2;
+
+inline std::uint8_t sign_of(const tape_node& node, std::uint8_t a, std::uint8_t b) {
+  const auto at_least = [](std::uint8_t x, std::uint8_t y) { return std::uint8_t(x < y ? x : y); };
+  switch (node.op) {
+  case tape_op::constant:
+    return node.c > 0 ? positive : node.c == 0 ? non_negative : any_sign;
+  case tape_op::sqr:
+  case tape_op::abs:
+  case tape_op::sqrt:
+    return a == positive ? positive : non_negative;
+  case tape_op::exp:
+    return positive;
+  case tape_op::pow:
+    if (node.n == 0) return positive;
+    return node.n % 2 == 0 ? (a == positive ? positive : non_negative) : a;
+  case tape_op::add:
+    return a != any_sign && b != any_sign ? std::max(a, b) : any_sign;
+  case tape_op::mul:
+  case tape_op::min:
+    return at_least(a, b);
+  case tape_op::max:
+    return std::max(a, b);
+  case tape_op::add_c:
+    return a == any_sign || node.c < 0 ? any_sign : node.c > 0 ? positive : a;
+  case tape_op::mul_c:
+  case tape_op::div_c:
+    return node.c > 0 ? a : node.c == 0 && node.op == tape_op::mul_c ? non_negative : any_sign;
+  case tape_op::div:
+    return b == positive ? a : any_sign;
+  case tape_op::rdiv_c:
+    return node.c > 0 && a == positive ? positive : any_sign;
+  default:
+    return any_sign;
+  }
+}
+
+/// Whether node is defined wherever its operands are, by their sign classes.
+inline bool is_total(const tape_node& node, std::uint8_t a, std::uint8_t b) {
+  switch (node.op) {
+  case tape_op::sqrt:
+    return a != any_sign;
+  case tape_op::log:
+  case tape_op::rdiv_c:
+    return a == positive;
+  case tape_op::pow:
+    return node.n >= 0 || a == positive;
+  case tape_op::div:
+    return b == positive;
+  default:
+    return true;
+  }
+}
 
 } // namespace detail
 
@@ -241,8 +301,9 @@ private:
   template <bool Record, class X>
   X run(const X& x, const X& y, const X& z, detail::tape_record* record) const;
 
+  /// Compiles `nodes` (each operand v read as alias[v], if alias is given).
   void assign(std::span<const detail::tape_node> nodes, std::uint32_t root,
-              detail::tape_scratch& scratch);
+              detail::tape_scratch& scratch, const std::uint32_t* alias = nullptr);
 
   std::vector<detail::tape_node> ssa_; // inputs 0, 1, 2, then one node per instruction
   std::vector<detail::tape_instruction> code_;
@@ -296,6 +357,7 @@ bool may_be_undefined(const X& v) {
 /// operands are defined: a domain that their enclosures may leave.
 template <class X>
 bool may_leave_domain(const tape_instruction& i, const X& a, const X& b) {
+  if (i.total) return false;
   switch (i.op) {
   case tape_op::sqrt:
     return !(to_interval(a).lower() >= 0);
@@ -433,29 +495,31 @@ X tape::run(const X& x, const X& y, const X& z, detail::tape_record* record) con
 /// values are alive at once. A result never shares a slot with its
 /// operands. Only what the root reads is compiled.
 inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t root,
-                         detail::tape_scratch& scratch) {
+                         detail::tape_scratch& scratch, const std::uint32_t* alias) {
   using detail::tape_op;
   const std::uint32_t n = std::uint32_t(nodes.size());
   constexpr std::uint32_t never = std::numeric_limits<std::uint32_t>::max();
+  const auto read = [alias](std::uint32_t v) { return alias ? alias[v] : v; };
+  root = read(root);
   // What the root reads, by a walk from the end (operands come first).
   std::vector<std::uint8_t>& live = scratch.live;
   live.assign(n, 0);
   live[root] = 1;
   for (std::uint32_t i = n; i-- > 3;)
     if (live[i] && nodes[i].op != tape_op::constant) {
-      live[nodes[i].a] = 1;
-      if (detail::is_binary(nodes[i].op)) live[nodes[i].b] = 1;
+      live[read(nodes[i].a)] = 1;
+      if (detail::is_binary(nodes[i].op)) live[read(nodes[i].b)] = 1;
     }
   // The live nodes, renumbered: inputs stay 0, 1, 2.
   std::vector<std::uint32_t>& renamed = scratch.renamed;
-  renamed.assign(n, 0);
+  renamed.resize(n);
   ssa_.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
     if (i >= 3 && !live[i]) continue;
     detail::tape_node node = nodes[i];
     if (i >= 3 && node.op != tape_op::constant) {
-      node.a = renamed[node.a];
-      if (detail::is_binary(node.op)) node.b = renamed[node.b];
+      node.a = renamed[read(node.a)];
+      if (detail::is_binary(node.op)) node.b = renamed[read(node.b)];
     }
     renamed[i] = std::uint32_t(ssa_.size());
     ssa_.push_back(node);
@@ -480,8 +544,13 @@ inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t
   }
   code_.clear();
   choices_ = 0;
+  std::vector<std::uint8_t>& sign = scratch.sign;
+  sign.assign(m, detail::any_sign);
   for (std::uint32_t i = 3; i < m; ++i) {
     const detail::tape_node& node = ssa_[i];
+    const std::uint8_t sa = node.op == tape_op::constant ? detail::any_sign : sign[node.a],
+                       sb = detail::is_binary(node.op) ? sign[node.b] : detail::any_sign;
+    sign[i] = detail::sign_of(node, sa, sb);
     if (free.empty()) {
       slot[i] = slot_count_++;
     } else {
@@ -490,8 +559,8 @@ inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t
     }
     const bool binary = detail::is_binary(node.op);
     const bool reads = node.op != tape_op::constant;
-    code_.push_back(
-        {node.op, slot[i], reads ? slot[node.a] : 0, binary ? slot[node.b] : 0, node.n, node.c});
+    code_.push_back({node.op, detail::is_total(node, sa, sb), slot[i], reads ? slot[node.a] : 0,
+                     binary ? slot[node.b] : 0, node.n, node.c});
     choices_ += node.op == tape_op::min || node.op == tape_op::max;
     if (reads && last_use[node.a] == i) free.push_back(slot[node.a]);
     if (binary && node.b != node.a && last_use[node.b] == i) free.push_back(slot[node.b]);
@@ -517,19 +586,9 @@ inline void tape::shrink(const detail::tape_record& record, tape& out,
     if (c == tape_choice::left) alias[i] = alias[node.a];
     if (c == tape_choice::right) alias[i] = alias[node.b];
   }
-  // The nodes with every operand read through its stand-in; assign() keeps
+  // The nodes with every operand read through its stand-in: assign() keeps
   // what the root's stand-in reads.
-  std::vector<detail::tape_node>& rewritten = scratch.nodes;
-  rewritten.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    detail::tape_node node = ssa_[i];
-    if (i >= 3 && node.op != tape_op::constant) {
-      node.a = alias[node.a];
-      if (detail::is_binary(node.op)) node.b = alias[node.b];
-    }
-    rewritten[i] = node;
-  }
-  out.assign(rewritten, alias[root_], scratch);
+  out.assign(ssa_, root_, scratch, alias.data());
 }
 
 } // namespace rangecast

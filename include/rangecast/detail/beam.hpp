@@ -168,22 +168,35 @@ struct beam_settings {
   std::size_t budget = 48; ///< inclusions per tile at most, before it hands over
 };
 
-/// What one thread keeps to shrink tapes per leaf tile: the tapes of its
-/// pixels' first pieces and of the rest of their rays, reused for every
-/// tile. (Recording and shrinking work in the buffers of the tape_ref's
-/// pieces, which the pixels' searches use after.)
-struct tape_leaf {
-  tape first, rest;
+/// A depth range [lo, hi] of a tile's frustum not yet proven empty, with
+/// the surface its chunks run: h's tape shrunk to the chunk it was split
+/// from. `owner` is the tile level whose own splitting made it and `depth`
+/// its place in that level's tapes (tile_tapes).
+struct tile_piece {
+  double lo, hi;
+  tape_ref h;
+  int owner, depth;
+};
+
+/// What one thread keeps for the tile pass over a tape with min and max:
+/// per tile level, the pieces ahead of the tile being cast and the tapes
+/// its splits shrank; reused for every tile.
+struct tile_tapes {
+  std::vector<std::vector<tile_piece>> stacks;
+
+  std::vector<std::vector<tape>> shrunk;
 };
 
 /// The tile pass of one top-level tile: B is the number type of the chunk
-/// inclusions, H the surface. With H a tape_ref that has pieces and `shrink`
-/// given, each leaf tile evaluates once more the chunk its pixels' first
-/// pieces span, and the chunk of the rest of their rays, recording which
-/// side of each min and max wins there, and those parts of the searches
-/// run the tape shrunk to each. (Shrinking to each tile's whole frustum
-/// ahead, at every level, was measured too: over so long a region little
-/// is decided, and it cost more than it saved on unions of 64 balls.)
+/// inclusions, H the surface. A surface without min and max (or one not
+/// shrunk) runs the march below: each tile's front advances by a depth step
+/// that doubles where chunks are excluded and halves where not. A tape with
+/// min and max, given `tapes`, runs the split instead (descend_pieces):
+/// each tile cuts the depths ahead into halves, front first, as the root
+/// search cuts a ray, and every half runs the tape shrunk to the chunk it
+/// was cut from, so that the chunks near the surface, and the pixels'
+/// searches there, run the few branches that matter there. (A march's
+/// chunks do not nest: it cannot hand a chunk's shrunk tape to the next.)
 template <class B, class H>
 class beam_pass {
   static constexpr bool shrinkable = std::same_as<H, tape_ref>;
@@ -193,21 +206,54 @@ public:
   /// chunks are cut to (IA only; null for the paper's [0, T]).
   beam_pass(const H& h, const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& right,
             const glm::dvec3& up, const double* u, const double* v, const box* clip, bool narrowing,
-            const beam_settings& settings, tape_leaf* shrink = nullptr)
+            const beam_settings& settings, tile_tapes* tapes = nullptr)
       : h_(h), eye_(eye), f_(forward), r_(right), up_(up), slack_(forward, right, up), u_(u), v_(v),
-        clip_(clip), narrowing_(narrowing), settings_(settings), shrink_(shrink) {}
+        clip_(clip), narrowing_(narrowing), settings_(settings), tapes_(tapes) {}
+
+  /// Whether the pass splits (a tape with min and max, with its buffers).
+  bool splits() const noexcept {
+    if constexpr (shrinkable)
+      return tapes_ && h_.pieces && h_.code->choices() > 0;
+    else
+      return false;
+  }
 
   /// Runs the pass over the pixels of `top`, whose rays are `rays` (row-major
-  /// within top), setting each ray's front, level and shared cost, and calls
-  /// leaf(tile, first, rest) for each tile that hands its pixels over:
-  /// their searches run `first` on their first pieces and `rest` on the
-  /// rest of their rays (each h, or its tape shrunk there). Returns the number of chunk inclusions
-  /// evaluated.
+  /// within top), setting each ray's front, reach, level and shared cost.
+  /// Each tile that hands its pixels over calls, in this order:
+  ///  - leaf.first(tile, h): each pixel searches from its front to its
+  ///    reach with h (the surface, or its tape shrunk there); true while
+  ///    some pixel of the tile has found no root;
+  ///  - leaf.next(tile, h, lo, hi, cost), while that holds: those pixels
+  ///    search the depths [lo, hi] (past their reaches) with h, and share
+  ///    `cost` more chunk inclusions; the same answer;
+  ///  - leaf.finish(tile, cost): the pixels without a root share `cost`.
+  /// Every depth between those parts was proven empty. Returns the number
+  /// of chunk inclusions evaluated.
   template <class Leaf>
   std::size_t run(const pixel_tile& top, std::span<beam_ray> rays, Leaf&& leaf) {
     top_ = top;
     rays_ = rays;
     evaluations_ = 0;
+    if constexpr (shrinkable) {
+      if (splits()) {
+        // Sized once: a piece's tape is found by pointer, so no vector of
+        // tapes may move. Each split costs an evaluation: no level has more
+        // depths than the budget.
+        std::size_t levels = 1;
+        for (int w = settings_.top; w > settings_.smallest; w = (w + 1) / 2)
+          ++levels;
+        if (tapes_->stacks.size() < levels) {
+          tapes_->stacks.resize(levels);
+          tapes_->shrunk.resize(levels);
+          for (auto& level : tapes_->shrunk)
+            level.resize(settings_.budget + 1);
+        }
+        tapes_->stacks[0].assign(1, tile_piece{0.0, inf, h_, -1, 0});
+        descend_pieces(top, 1, leaf);
+        return evaluations_;
+      }
+    }
     descend(top, 0.0, -1, 1, leaf);
     return evaluations_;
   }
@@ -256,9 +302,43 @@ private:
     return active > 0;
   }
 
-  /// The tile's front from `front` on, then its four quarters' (or its
-  /// pixels' fronts, once it is small or its rays are all done). `step` is
-  /// the depth step the parent stalled at (negative for the top tile).
+  /// The tile's width across its rays per unit depth.
+  double across(const pixel_tile& t) const {
+    return std::max(u_[t.i1 - 1] - u_[t.i0], v_[t.j0] - v_[t.j1 - 1]);
+  }
+
+  bool smallest(const pixel_tile& t) const {
+    return t.width() <= settings_.smallest && t.height() <= settings_.smallest;
+  }
+
+  /// Each pixel of t: its share of the tile's cost, front, reach and level,
+  /// and with `narrow`, its own part of the last chunk (narrow_pixel).
+  void hand_over(const pixel_tile& t, double share, double front, double reach, int level,
+                 bool narrow) {
+    for (int j = t.j0; j < t.j1; ++j)
+      for (int i = t.i0; i < t.i1; ++i) {
+        beam_ray& r = ray(i, j);
+        r.shared += share;
+        r.front = front;
+        r.reach = reach;
+        r.level = std::uint8_t(level);
+        if (narrow && r.active()) narrow_pixel(r, t, i, j);
+      }
+  }
+
+  /// The quarters of t, each cast by `cast`.
+  template <class Cast>
+  static void quarters(const pixel_tile& t, Cast&& cast) {
+    const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
+    for (const pixel_tile q : {pixel_tile{t.i0, t.j0, im, jm}, pixel_tile{im, t.j0, t.i1, jm},
+                               pixel_tile{t.i0, jm, im, t.j1}, pixel_tile{im, jm, t.i1, t.j1}})
+      if (q.i0 < q.i1 && q.j0 < q.j1) cast(q);
+  }
+
+  /// The march: the tile's front from `front` on, then its four quarters'
+  /// (or its pixels' fronts, once it is small or its rays are all done).
+  /// `step` is the depth step the parent stalled at (negative for the top
+  /// tile).
   template <class Leaf>
   void descend(const pixel_tile& t, double front, double step, int level, Leaf& leaf) {
     double s_a, s_b;
@@ -269,93 +349,138 @@ private:
     last_.valid = false;
     const tile_rays rays = rays_of(t);
     const double s = advance(t, rays, std::max(front, s_a), s_b, reach, step);
-    const double share = double(evaluations_ - before) / active;
-    const bool done = s >= s_b;
-    const bool smallest = t.width() <= settings_.smallest && t.height() <= settings_.smallest;
+    const bool done = s >= s_b, leaf_tile = smallest(t);
     bool narrow_pixels = false;
     if constexpr (!interval_number<B>)
-      if (smallest && !done && last_.valid) {
+      if (leaf_tile && !done && last_.valid) {
         prepare_band(t);
         narrow_pixels = band_.valid;
       }
-    for (int j = t.j0; j < t.j1; ++j)
-      for (int i = t.i0; i < t.i1; ++i) {
-        beam_ray& r = ray(i, j);
-        r.shared += share;
-        r.front = s;
-        r.reach = reach;
-        r.level = std::uint8_t(level);
-        if (narrow_pixels && r.active()) narrow_pixel(r, t, i, j);
-      }
-    if (done || smallest) {
-      // The pixels search from their fronts: the first pieces where the
-      // tile stalled (the surface it could not exclude is there), the rest
-      // beyond. Each part runs h's tape shrunk to its chunk of the frustum;
-      // the rest's is long, but still drops what lies far from the tile.
-      const H *first = &h_, *rest = &h_;
-      [[maybe_unused]] std::conditional_t<shrinkable, tape_ref, char> first_tape{}, rest_tape{};
-      if constexpr (shrinkable)
-        if (shrink_ && h_.pieces && !done && h_.code->choices() > 0) {
-          using part = beam_ray::remainder;
-          first = shrink_to_part(
-              t, rays,
-              [](const part& p) {
-                return std::pair{p.from, p.first_end};
-              },
-              shrink_->first, first_tape);
-          rest = shrink_to_part(
-              t, rays,
-              [](const part& p) {
-                return std::pair{p.first_end, p.to};
-              },
-              shrink_->rest, rest_tape);
-        }
-      leaf(t, *first, *rest);
+    hand_over(t, double(evaluations_ - before) / active, s, reach, level, narrow_pixels);
+    if (done || leaf_tile) {
+      // The pixels search from their fronts: up to their reaches first (the
+      // surface the tile could not exclude is there), then the rest.
+      if (leaf.first(t, h_)) leaf.next(t, h_, -inf, inf, 0);
+      leaf.finish(t, 0);
       return;
     }
-    const int im = t.i0 + (t.width() + 1) / 2, jm = t.j0 + (t.height() + 1) / 2;
-    for (const pixel_tile q : {pixel_tile{t.i0, t.j0, im, jm}, pixel_tile{im, t.j0, t.i1, jm},
-                               pixel_tile{t.i0, jm, im, t.j1}, pixel_tile{im, jm, t.i1, t.j1}})
-      if (q.i0 < q.i1 && q.j0 < q.j1) descend(q, s, step, level + 1, leaf);
+    quarters(t, [&](const pixel_tile& q) { descend(q, s, step, level + 1, leaf); });
   }
 
-  /// The surface for one part of the searches of the pixels of leaf tile
-  /// t, the ray parameters [part(rest).first, part(rest).second] of each
-  /// pixel's rest(): h's tape shrunk to the chunk of the tile's frustum they
-  /// span, by one inclusion over it that records, into `into`; or h if
-  /// nothing is decided there. The chunk starts where rest() starts the
-  /// pixels, at their fronts rounded down to a ray parameter, which may be
-  /// a hair shallower than the front.
-  template <class Part>
-  const H* shrink_to_part(const pixel_tile& t, const tile_rays& rays, Part part, tape& into,
-                          tape_ref& shrunk) {
-    double lo = inf, hi = -inf;
-    int searching = 0;
-    for (int j = t.j0; j < t.j1; ++j)
-      for (int i = t.i0; i < t.i1; ++i) {
-        const beam_ray& r = ray(i, j);
-        if (!r.active() || r.rest().empty()) continue;
-        const auto [from, to] = part(r.rest());
-        ++searching;
-        lo = std::min(lo, rounding::outward::down(from * r.forward.lower()));
-        hi = std::max(hi, rounding::outward::up(to * r.forward.upper()));
+  /// The split: the pieces of tile_tapes' stack at `level` (the parent's,
+  /// copied; the last one nearest the eye) not proven empty over t, each
+  /// front piece cut into halves until it is thin against the tile's width
+  /// there (it stalls) or the budget is spent. Then the quarters go on from
+  /// what is left; or, once t is small, its pixels search the stalled piece,
+  /// and while some of them have found no root, the tile cuts on to its
+  /// next stalled piece for them, front to back: depths behind every
+  /// pixel's hit are never cut.
+  template <class Leaf>
+  void descend_pieces(const pixel_tile& t, int level, Leaf& leaf) {
+    double s_a, s_b;
+    int active;
+    if (!depth_range(t, s_a, s_b, active)) return;
+    std::vector<tile_piece>& stack = tapes_->stacks[std::size_t(level - 1)];
+    // Only the depths t's own rays search.
+    while (!stack.empty() && stack.back().hi < s_a)
+      stack.pop_back();
+    std::erase_if(stack, [&](const tile_piece& p) { return p.lo > s_b; });
+    for (tile_piece& p : stack) {
+      p.lo = std::max(p.lo, s_a);
+      p.hi = std::min(p.hi, s_b);
+    }
+    const std::size_t before = evaluations_;
+    const tile_rays rays = rays_of(t);
+    const bool leaf_tile = smallest(t);
+    std::size_t spent = 0; // of the budget
+    last_.valid = false;
+    std::optional<tile_piece> front = cut_to_stall(t, rays, level, s_b, spent);
+    if (!leaf_tile) {
+      // The quarters take the stalled piece from the stack with the rest.
+      if (front) stack.push_back(*front);
+      const bool done = stack.empty();
+      hand_over(t, double(evaluations_ - before) / active, done ? s_b : stack.back().lo,
+                done ? s_b : stack.back().hi, level, false);
+      if (done) {
+        // Every ray of the tile proven empty: its pixels get their costs.
+        leaf.first(t, h_);
+        leaf.finish(t, 0);
+        return;
       }
-    if (!(lo <= hi)) return &h_;
-    // Its cost is the searching pixels' share, as every tile inclusion's is.
-    ++evaluations_;
-    for (int j = t.j0; j < t.j1; ++j)
-      for (int i = t.i0; i < t.i1; ++i) {
-        beam_ray& r = ray(i, j);
-        if (r.active() && !r.rest().empty()) r.shared += 1.0 / searching;
+      quarters(t, [&](const pixel_tile& q) {
+        tapes_->stacks[std::size_t(level)] = stack;
+        descend_pieces(q, level + 1, leaf);
+      });
+      return;
+    }
+    bool narrow_pixels = false;
+    if constexpr (!interval_number<B>)
+      if (front && last_.valid) {
+        prepare_band(t);
+        narrow_pixels = band_.valid;
       }
-    const auto p = chunk_point(rays, lo, hi);
-    if (!p) return &h_;
-    tape_pieces& buffers = *h_.pieces;
-    (void)(*h_.code)((*p)[0], (*p)[1], (*p)[2], buffers.record);
-    if (buffers.record.decided == 0) return &h_;
-    h_.code->shrink(buffers.record, into, buffers.scratch);
-    shrunk = {&into, h_.pieces};
-    return &shrunk;
+    // Without a stalled piece (the budget spent, or all proven empty) the
+    // pixels start on the stack's first piece, as it is.
+    if (!front && !stack.empty()) {
+      front = stack.back();
+      stack.pop_back();
+    }
+    hand_over(t, double(evaluations_ - before) / active, front ? front->lo : s_b,
+              front ? front->hi : s_b, level, narrow_pixels);
+    bool pending = leaf.first(t, front ? front->h : h_);
+    std::size_t cut_from = evaluations_;
+    while (pending && !stack.empty()) {
+      cut_from = evaluations_;
+      std::optional<tile_piece> next = cut_to_stall(t, rays, level, s_b, spent);
+      if (!next) {
+        // The budget is spent (the pieces left go as they are), or the rest
+        // was proven empty.
+        if (stack.empty()) break;
+        next = stack.back();
+        stack.pop_back();
+      }
+      pending = leaf.next(t, next->h, next->lo, next->hi, evaluations_ - cut_from);
+      cut_from = evaluations_;
+    }
+    leaf.finish(t, evaluations_ - cut_from);
+  }
+
+  /// Cuts the pieces of `stack` (this tile's, at `level`) front first until
+  /// one stalls: that one, its tape shrunk to it, or nullopt once the stack
+  /// is empty or `spent` reaches the budget. Its tape lives in this level's
+  /// tapes by depth: the pieces pending at one depth share one, and every
+  /// deeper one is done before that depth's is written again.
+  std::optional<tile_piece> cut_to_stall(const pixel_tile& t, const tile_rays& rays, int level,
+                                         double s_b, std::size_t& spent) {
+    std::vector<tile_piece>& stack = tapes_->stacks[std::size_t(level - 1)];
+    std::vector<tape>& shrunk = tapes_->shrunk[std::size_t(level - 1)];
+    const double width = across(t);
+    tape_record& record = h_.pieces->record;
+    for (; !stack.empty() && spent < settings_.budget; ++spent) {
+      tile_piece p = stack.back();
+      stack.pop_back();
+      double lo = p.lo, hi = p.hi;
+      ++evaluations_;
+      const auto eval = [&](const auto& x, const auto& y, const auto& z) {
+        return (*p.h.code)(x, y, z, record);
+      };
+      if (test(rays, lo, hi, eval) == chunk::empty) continue;
+      const int depth = p.owner == level ? p.depth + 1 : 0;
+      if (record.decided > 0) {
+        tape& into = shrunk[std::size_t(depth)];
+        p.h.code->shrink(record, into, h_.pieces->scratch);
+        p.h = {&into, h_.pieces};
+      }
+      const double m = std::midpoint(lo, hi);
+      const double stall = std::max(settings_.stall * width * lo, 1e-12 * std::abs(s_b));
+      if (hi - lo < stall || !(lo < m && m < hi)) {
+        ++spent;
+        return tile_piece{lo, hi, p.h, level, depth};
+      }
+      stack.push_back({m, hi, p.h, level, depth});
+      stack.push_back({lo, m, p.h, level, depth});
+    }
+    return std::nullopt;
   }
 
   /// Pushes the proven-empty front from s towards s_end: the step grows
@@ -375,10 +500,10 @@ private:
     step = std::max(step, 2 * stall_step(s));
     for (std::size_t n = 0; s < s_end && n < settings_.budget; ++n) {
       if (step < stall_step(s)) break;
-      double lo = s;
-      const double hi = std::min(s + step, s_end);
+      double lo = s, narrowed_hi = std::min(s + step, s_end);
+      const double hi = narrowed_hi;
       ++evaluations_;
-      if (test(rays, lo, hi) == chunk::empty) {
+      if (test(rays, lo, narrowed_hi, h_) == chunk::empty) {
         s = hi;
         step *= 2;
         continue;
@@ -405,6 +530,7 @@ private:
   /// Sphere frame). Its front moves to where the band starts, its reach to
   /// where it ends (past the chunk if the band misses it).
   struct pixel_band {
+    double s0 = 0, s1 = 0;                                    ///< the chunk's depths
     double lo = 0, hi = 0;                                    ///< A -+ W, enclosed
     std::vector<double> column_lo, column_hi, row_lo, row_hi; ///< -Du (u - uc), -Dv (v - vc)
     bool valid = false;
@@ -425,6 +551,8 @@ private:
     const safe a = safe(c.sc) - k * safe(c.f.center()), w = abs(k) * safe(rest_radius(c));
     const safe lo = a - w, hi = a + w;
     if (!lo.is_bounded() || !hi.is_bounded()) return;
+    b.s0 = c.s0;
+    b.s1 = c.s1;
     b.lo = lo.lower();
     b.hi = hi.upper();
     // One axis: -K f_axis / radius (x - centre) for each pixel's x; 0 for a
@@ -450,13 +578,12 @@ private:
   /// Pixel (i, j) of tile t: its front and reach from the band.
   void narrow_pixel(beam_ray& r, const pixel_tile& t, int i, int j) const {
     using out = rounding::outward;
-    const chunk_form& c = last_;
     const pixel_band& b = band_;
     const std::size_t column = std::size_t(i - t.i0), row = std::size_t(j - t.j0);
     const double band_lo = out::down(out::down(b.lo + b.column_lo[column]) + b.row_lo[row]);
     const double band_hi = out::up(out::up(b.hi + b.column_hi[column]) + b.row_hi[row]);
-    double lo = std::max(c.s0, band_lo), hi = std::min(c.s1, band_hi);
-    if (!(lo <= hi)) lo = hi = c.s1; // no root of this ray in the chunk: past it
+    double lo = std::max(b.s0, band_lo), hi = std::min(b.s1, band_hi);
+    if (!(lo <= hi)) lo = hi = b.s1; // no root of this ray in the chunk: past it
     if (hi < r.front) return;        // what is left of the chunk is proven empty already
     r.front = std::max(r.front, lo);
     r.reach = std::max(r.front, hi);
@@ -533,17 +660,19 @@ private:
     return p;
   }
 
-  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty;
-  /// with AA narrowing, s0 rises to where the parallelogram starts.
-  chunk test(const tile_rays& r, double& s0, double s1) {
+  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty
+  /// by eval (h, or a tape recording what it decides there); with AA
+  /// narrowing, [s0, s1] shrinks to the parallelogram's depths.
+  template <class Eval>
+  chunk test(const tile_rays& r, double& s0, double& s1, const Eval& eval) {
     const auto p = chunk_point(r, s0, s1);
     if (!p) return chunk::empty;
     if constexpr (interval_number<B>) {
-      return contains(h_((*p)[0], (*p)[1], (*p)[2]), 0.0) ? chunk::maybe : chunk::empty;
+      return contains(eval((*p)[0], (*p)[1], (*p)[2]), 0.0) ? chunk::maybe : chunk::empty;
     } else {
       using I = typename B::interval_type;
       const auto [sc, sr] = center_radius(s0, s1);
-      const B f = h_((*p)[0], (*p)[1], (*p)[2]);
+      const B f = eval((*p)[0], (*p)[1], (*p)[2]);
       const I range = to_interval(f);
       last_.valid = false;
       if (!contains(range, 0.0)) return chunk::empty;
@@ -555,7 +684,7 @@ private:
           q[a] =
               eye_[a] + P(s0, s1) * (f_[a] + P(r.u.lower(), r.u.upper()) * r_[a] +
                                      P(r.v.lower(), r.v.upper()) * up_[a] + P(-r.slack, r.slack));
-        return contains(h_(q[0], q[1], q[2]), 0.0) ? chunk::maybe : chunk::empty;
+        return contains(eval(q[0], q[1], q[2]), 0.0) ? chunk::maybe : chunk::empty;
       }
       if (narrowing_) {
         double lo = s0, hi = s1;
@@ -563,6 +692,7 @@ private:
         // The whole chunk's form, for the pixels' own narrowing.
         last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true};
         s0 = lo;
+        s1 = hi;
       }
       return chunk::maybe;
     }
@@ -576,7 +706,7 @@ private:
   const box* clip_;
   bool narrowing_;
   beam_settings settings_;
-  tape_leaf* shrink_;
+  tile_tapes* tapes_;
   pixel_tile top_{};
   std::span<beam_ray> rays_;
   std::size_t evaluations_ = 0;
