@@ -9,6 +9,7 @@
 #include <rangecast/expression.hpp>
 #include <rangecast/io.hpp>
 #include <rangecast/raycast.hpp>
+#include <rangecast/record.hpp>
 #include <rangecast/roots.hpp>
 
 namespace {
@@ -72,5 +73,19 @@ int main() {
   expect(drop_image.totals.hits > 0 && drop_image.totals.hits < 64 * 64 / 4,
          "the drop, small in the gyroid's box, is in the picture");
   expect(inside == -1, "the drop's equation is -1 at the origin");
+
+  // A lambda of your own, recorded: its tape shrinks per region.
+  auto balls = [](const auto& x, const auto& y, const auto& z) {
+    auto d = sqrt(sqr(x) + sqr(y) + sqr(z)) - 1.0;
+    for (double c : {-1.5, 1.5})
+      d = min(d, sqrt(sqr(x - c) + sqr(y) + sqr(z)) - 0.5);
+    return d;
+  };
+  const expression balls_tape = record(balls);
+  frame balls_image = render<reduced_affine<>>(balls_tape, s, {.width = 64, .height = 64});
+  std::cout << "balls: " << balls_tape.operations() << " operations, " << balls_image.totals.hits
+            << " pixels hit\n";
+  expect(balls_tape(0.0, 0.0, 0.0) == balls(0.0, 0.0, 0.0) && balls_image.totals.hits > 0,
+         "the recorded balls are the lambda's, and in the picture");
   return failures == 0 ? 0 : 1;
 }

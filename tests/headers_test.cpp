@@ -1,11 +1,12 @@
-// Tests for what the headers promise at compile time: the number types and
-// expression.hpp do not pull in <ostream> (io.hpp does), the concepts accept
-// the callables the library runs on and refuse the others, the default number
-// type, and the umbrella header.
+// Tests for what the headers promise at compile time: the number types,
+// expression.hpp and record.hpp do not pull in <ostream> (io.hpp does), the
+// concepts accept the callables the library runs on and refuse the others,
+// the default number type, and the umbrella header.
 #include <rangecast/affine.hpp>
 #include <rangecast/dual.hpp>
 #include <rangecast/expression.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/record.hpp>
 #include <rangecast/roots.hpp>
 
 // Checked before anything else is included: libstdc++ defines _GLIBCXX_OSTREAM

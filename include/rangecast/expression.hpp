@@ -223,7 +223,7 @@ inline text_position position_of(std::string_view text, std::size_t offset) {
 
 /// The SSA nodes of a tape as its text is read, with constants folded and
 /// repeated operations shared as each one is made: what both syntaxes
-/// (parse, parse_vm) build their expressions with.
+/// (parse, parse_vm) and record() (record.hpp) build their expressions with.
 class tape_builder {
 protected:
   /// Node indices are 32 bits, and memory grows with the text (a flat sum
@@ -286,7 +286,10 @@ protected:
   }
 
   /// The expression whose value is v.
-  expression finish(const value& v) { return expression(std::move(nodes_), as_node(v)); }
+  expression finish(const value& v) {
+    const std::uint32_t root = as_node(v); // before nodes_ is moved from (Clang moves first)
+    return expression(std::move(nodes_), root);
+  }
 
   /// A unary operation (pow with exponent n) whose text is [begin, end).
   value apply(tape_op op, const value& a, int n, std::size_t begin, std::size_t end) {
@@ -336,6 +339,7 @@ private:
     }
   }
 
+protected: // record.hpp folds with it too
   /// op on constants, in double, as the same operation on double literals.
   static double fold(tape_op op, double a, double b, int n) {
     switch (op) {
@@ -374,6 +378,7 @@ private:
     }
   }
 
+private:
   /// A value as a node: constants get one of their own (an equation that is
   /// a constant).
   std::uint32_t as_node(const value& v) {

@@ -7,6 +7,7 @@
 //   reduced_affine.hpp dual.hpp        reduced AA (few fixed symbols); value and derivatives
 //   roots.hpp                          first_root, all_roots
 //   expression.hpp tape.hpp            parse(): an equation as text, as a callable; its tape
+//   record.hpp                         record(): a generic lambda of yours as an expression
 //   scene.hpp raycast.hpp              box, camera, light; render()
 //   surfaces.hpp                       the paper's Table 1
 //   io.hpp                             operator<< for the number types
@@ -18,6 +19,7 @@
 #include "interval.hpp"
 #include "io.hpp"
 #include "raycast.hpp"
+#include "record.hpp"
 #include "reduced_affine.hpp"
 #include "roots.hpp"
 #include "rounding.hpp"
