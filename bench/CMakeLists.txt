@@ -32,6 +32,21 @@ target_link_libraries(rangecast_bench_speed PRIVATE
 target_compile_definitions(rangecast_bench_speed PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
+# bench/models: models of min and max (unions of balls, Fidget's colonnade and
+# bear, two of ours) as .vm text, optionally beside Fidget on the same text.
+# It renders as rangecast-render --equation does: that camera and those ray
+# casters (examples/equation_render.cpp). Generated models are written to
+# the build tree for Fidget to read.
+add_executable(rangecast_bench_models models.cpp ${PROJECT_SOURCE_DIR}/examples/equation_render.cpp)
+set_target_properties(rangecast_bench_models PROPERTIES OUTPUT_NAME models)
+target_include_directories(rangecast_bench_models PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(rangecast_bench_models PRIVATE
+  rangecast::raycast rangecast_warnings CLI11::CLI11 Threads::Threads)
+target_compile_definitions(rangecast_bench_models PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\""
+  "RANGECAST_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/models\""
+  "RANGECAST_BENCH_MODELS_WORK=\"${CMAKE_CURRENT_BINARY_DIR}/model-files\"")
+
 # The same arithmetic and render benchmarks built for AVX2 + FMA (x86-64-v3),
 # where the compiler contracts a*b + c into one fused operation: arith-native
 # and speed-native, run beside arith and speed by scripts/readme-results,
@@ -98,7 +113,7 @@ if(TARGET rangecast_tests)
   # Debian's python3 has matplotlib (scripts/setup); a pyenv python3 first on PATH may not.
   find_program(RANGECAST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   find_program(RANGECAST_PYTHON python3)
-  foreach(bench tables accuracy stability speed)
+  foreach(bench tables accuracy stability speed models)
     add_test(NAME bench_${bench} COMMAND ${CMAKE_COMMAND}
       -DBENCH=$<TARGET_FILE:rangecast_bench_${bench}> -DNAME=${bench}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke/${bench} -DPYTHON=${RANGECAST_PYTHON}

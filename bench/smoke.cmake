@@ -2,7 +2,7 @@
 # checks that the run succeeds and that its CSV is complete and finite: every
 # combination of the key columns present exactly once, each key with the
 # values expected of it, no empty, NaN or infinite field. No timing is asserted.
-#   cmake -DBENCH=<binary> -DNAME=tables|accuracy|stability -DWORK=<dir>
+#   cmake -DBENCH=<binary> -DNAME=tables|accuracy|stability|speed|models -DWORK=<dir>
 #         -DPYTHON=<python3> -DSOURCE=<bench dir> -P smoke.cmake
 cmake_minimum_required(VERSION 3.20) # keeps empty list elements: an empty field is seen
 file(REMOVE_RECURSE ${WORK})
@@ -135,6 +135,38 @@ elseif(NAME STREQUAL "speed")
   check_csv(${WORK}/speed.csv surface:9 configuration:3)
   file(READ ${WORK}/speed.md md)
   check_surfaces("${md}" "speed.md")
+elseif(NAME STREQUAL "models")
+  # Two models, one generated and one read from models/, no peer.
+  run(${BENCH} --size 16 --reps 1 --warmup 0 --models balls-8 colonnade --work-dir ${WORK}
+    --csv ${WORK}/models.csv --markdown ${WORK}/models.md)
+  check_csv(${WORK}/models.csv model:2 renderer:1)
+  file(READ ${WORK}/models.md md)
+  foreach(needle "| union of 8 balls |" "| Fidget's colonnade.vm |" "**Targets**" "machine")
+    string(FIND "${md}" "${needle}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "models.md has no '${needle}'")
+    endif()
+  endforeach()
+  if(NOT EXISTS ${WORK}/balls-8.vm)
+    message(FATAL_ERROR "bench/models wrote no balls-8.vm for the peer")
+  endif()
+  run(${PYTHON} ${SOURCE}/plot_models.py ${WORK}/models.csv ${WORK}/models.png)
+  file(SIZE ${WORK}/models.png png_size)
+  if(png_size LESS 1000)
+    message(FATAL_ERROR "plot_models.py wrote no chart")
+  endif()
+  # Bad inputs: refused with exit status 2 and a line naming the problem.
+  function(expect_refusal expected)
+    execute_process(COMMAND ${BENCH} --size 16 --reps 1 --warmup 0 ${ARGN}
+      RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    string(FIND "${err}" "${expected}" at)
+    if(NOT rc EQUAL 2 OR at LESS 0)
+      message(FATAL_ERROR "models ${ARGN}: exit ${rc}; expected 2 and '${expected}' in:\n${err}")
+    endif()
+  endfunction()
+  expect_refusal("no such file" --models bear --models-dir ${WORK}/nowhere)
+  expect_refusal("no such file" --models balls-1 --peer ${WORK}/nowhere)
+  expect_refusal("not executable" --models balls-1 --peer ${WORK}/models.md)
 else()
   message(FATAL_ERROR "smoke.cmake: unknown NAME '${NAME}'")
 endif()

@@ -28,6 +28,10 @@ inline constexpr double search_reach = 100;
 /// than the steps, or off every ray, can be missed.
 box plausible_box(const expression& h);
 
+/// The vertical field of view of --equation's camera when --fov is not
+/// given, in degrees; bench/models frames its models with it too.
+inline constexpr double default_fov = 32;
+
 /// The view of box b for an image of that aspect (width / height): the
 /// camera at `eye` looking at `target` (default: the box's centre) with a
 /// vertical field of view of fov degrees; without an eye, on the Table 1

@@ -55,7 +55,7 @@ struct settings {
   std::string output, depth, heatmap, levels; // single-surface outputs
   bool quiet = false, dry_run = false;
   std::string equation, box, eye, target; // --equation and its view
-  double fov = 32;
+  double fov = examples::default_fov;
 };
 
 std::vector<std::string> surface_names() {

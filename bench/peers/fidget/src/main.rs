@@ -1,9 +1,10 @@
-//! fidget-peer: renders rangecast's nine Table 1 surfaces with Fidget's voxel
-//! renderer (interval culling of a tile octree, then per-voxel evaluation) and
-//! prints one machine-readable timing line per surface.
+//! fidget-peer: renders rangecast's nine Table 1 surfaces, or a model in
+//! Fidget's .vm format, with Fidget's voxel renderer (interval culling of a
+//! tile octree, then per-voxel evaluation) and prints one machine-readable
+//! timing line per surface.
 
 use fidget::{
-    context::{Context, Tree},
+    context::{Context, Node, Tree},
     jit::JitShape,
     raster::voxel::{self, EvalConfig, RenderConfig},
     render::{CancelToken, RenderHints, ThreadPool},
@@ -11,19 +12,29 @@ use fidget::{
     vm::VmShape,
 };
 use nalgebra::Matrix4;
-use std::{io::Write, path::PathBuf, process::exit, time::Instant};
+use std::{
+    io::Write,
+    panic::{AssertUnwindSafe, catch_unwind},
+    path::{Path, PathBuf},
+    process::exit,
+    time::Instant,
+};
 
 const FIDGET_VERSION: &str = "0.5.1"; // pinned with "=0.5.1" in Cargo.toml
 
 const USAGE: &str = "\
 usage: fidget-peer [--size N] [--threads T] [--reps R] [--warmup W]
-                   [--surface NAME|all] [--evaluator jit|vm] [--flip-z] [--pgm DIR]
+                   [--surface NAME|all | --model FILE.vm] [--evaluator jit|vm]
+                   [--flip-z] [--pgm DIR]
 
 Renders rangecast's Table 1 surfaces with Fidget 0.5.1's 3D voxel renderer:
 an orthographic depth image of an N x N x N voxel grid laid over the
 surface's box (Fidget's [-1,1]^3 mapped onto the box by world_to_model),
 viewed along -z (from above; --flip-z views from below). A pixel's depth is
-the index + 1 of the topmost voxel with h < 0 (0: no such voxel).
+the index + 1 of the topmost voxel with h < 0 (0: no such voxel). With
+--model, the model in FILE.vm (Fidget's .vm text, read by
+Context::from_text) instead, rendered the same way over the box [-1,1]^3,
+named by the file's stem in the output line.
 
 Per surface: the shape is built (Context/Tree) and compiled (JitShape::new or
 VmShape::new) once, before timing; then W warm-up renders and R timed
@@ -40,6 +51,7 @@ options:
   --reps R          timed renders per surface (default 5)
   --warmup W        untimed renders before them (default 1)
   --surface NAME    one of the names below, or all (default all)
+  --model FILE.vm   a model in Fidget's .vm format instead, over [-1,1]^3
   --evaluator E     jit or vm (default jit)
   --flip-z          look from below (mirror the box in z)
   --pgm DIR         also write DIR/<surface>-depth.pgm and -normal.ppm
@@ -189,6 +201,7 @@ struct Options {
     reps: usize,
     warmup: usize,
     surface: String,
+    model: Option<PathBuf>,
     evaluator: Evaluator,
     flip_z: bool,
     pgm: Option<PathBuf>,
@@ -222,6 +235,7 @@ fn parse_args() -> Options {
         reps: 5,
         warmup: 1,
         surface: "all".into(),
+        model: None,
         evaluator: Evaluator::Jit,
         flip_z: false,
         pgm: None,
@@ -249,6 +263,7 @@ fn parse_args() -> Options {
             "--reps" => o.reps = num(&key, value()),
             "--warmup" => o.warmup = num(&key, value()),
             "--surface" => o.surface = value(),
+            "--model" => o.model = Some(PathBuf::from(value())),
             "--evaluator" => {
                 o.evaluator = match value().as_str() {
                     "jit" => Evaluator::Jit,
@@ -270,16 +285,66 @@ fn parse_args() -> Options {
     if o.reps < 1 {
         die("--reps must be at least 1");
     }
+    if o.model.is_some() && o.surface != "all" {
+        die("--model and --surface exclude each other");
+    }
     if o.surface != "all" && !SURFACES.iter().any(|s| s.name == o.surface) {
         die(&format!("no surface named {:?}", o.surface));
     }
     o
 }
 
-/// world_to_model: Fidget's world cube [-1,1]^3 onto the surface's box,
+/// What one output line renders: a surface's tree or a model file, imported
+/// into a context, and its box.
+struct Job {
+    name: String,
+    ctx: Context,
+    root: Node,
+    lo: [f32; 3],
+    hi: [f32; 3],
+}
+
+impl Job {
+    fn surface(s: &Surface) -> Job {
+        let mut ctx = Context::new();
+        let root = ctx.import(&(s.tree)());
+        Job {
+            name: s.name.into(),
+            ctx,
+            root,
+            lo: s.lo,
+            hi: s.hi,
+        }
+    }
+
+    /// A .vm model over [-1,1]^3. Fidget's reader panics on some malformed
+    /// lines (a line of spaces, a missing operand); that is caught and
+    /// reported as this file's error, as its own errors are.
+    fn model(path: &Path) -> Job {
+        let fail = |why: String| -> ! { die(&format!("--model {}: {why}", path.display())) };
+        let file = std::fs::File::open(path).unwrap_or_else(|e| fail(e.to_string()));
+        let (ctx, root) = match catch_unwind(AssertUnwindSafe(|| Context::from_text(file))) {
+            Ok(Ok(parsed)) => parsed,
+            Ok(Err(e)) => fail(format!("not a .vm model: {e}")),
+            Err(_) => fail("not a .vm model (Fidget's reader panicked, above)".into()),
+        };
+        let name = path
+            .file_stem()
+            .map_or("model".into(), |s| s.to_string_lossy().into_owned());
+        Job {
+            name,
+            ctx,
+            root,
+            lo: [-1.0; 3],
+            hi: [1.0; 3],
+        }
+    }
+}
+
+/// world_to_model: Fidget's world cube [-1,1]^3 onto the job's box,
 /// model = center + half * world per axis (z mirrored with --flip-z, so the
 /// camera, which looks along -z in world space, looks up from below).
-fn box_transform(s: &Surface, flip_z: bool) -> Matrix4<f32> {
+fn box_transform(s: &Job, flip_z: bool) -> Matrix4<f32> {
     let c = |i: usize| 0.5 * (s.lo[i] + s.hi[i]);
     let h = |i: usize| 0.5 * (s.hi[i] - s.lo[i]);
     let hz = if flip_z { -h(2) } else { h(2) };
@@ -306,7 +371,7 @@ fn run_renders<F: fidget::eval::Function + RenderHints>(
     reps: usize,
 ) -> Stats {
     let bound: BoundShape<F, f32> =
-        BoundShape::try_from(shape).expect("the surfaces have no variables");
+        BoundShape::try_from(shape).unwrap_or_else(|_| die("a variable other than x, y and z"));
     let eval = EvalConfig {
         tile_sizes: None, // Fidget's defaults for the evaluator (RenderHints::tile_sizes_3d)
         threads: Some(pool),
@@ -369,6 +434,15 @@ fn main() {
     );
     assert_eq!(pool.thread_count(), o.threads);
 
+    // Built (and read) before the header and any timing: a bad model prints nothing.
+    let jobs: Vec<Job> = match &o.model {
+        Some(path) => vec![Job::model(path)],
+        None => SURFACES
+            .iter()
+            .filter(|s| o.surface == "all" || o.surface == s.name)
+            .map(Job::surface)
+            .collect(),
+    };
     println!(
         "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}^3 voxels, orthographic depth of a voxel grid{}; {}; warmup {} reps {}",
         o.evaluator.name(),
@@ -380,24 +454,22 @@ fn main() {
         o.reps,
     );
 
-    for s in SURFACES
-        .iter()
-        .filter(|s| o.surface == "all" || o.surface == s.name)
-    {
-        // Build and compile once per surface, outside the timing.
-        let mut ctx = Context::new();
-        let root = ctx.import(&(s.tree)());
+    for s in &jobs {
+        // Compiled once per job, outside the timing.
+        let (ctx, root) = (&s.ctx, s.root);
         let cfg = RenderConfig {
             image_size: o.size.into(),
             world_to_model: box_transform(s, o.flip_z),
         };
         let stats = match o.evaluator {
             Evaluator::Jit => {
-                let shape = JitShape::new(&ctx, root).expect("valid tree");
+                let shape = JitShape::new(ctx, root)
+                    .unwrap_or_else(|e| die(&format!("{}: cannot compile it: {e}", s.name)));
                 run_renders(shape, &cfg, &pool, o.warmup, o.reps)
             }
             Evaluator::Vm => {
-                let shape = VmShape::new(&ctx, root).expect("valid tree");
+                let shape = VmShape::new(ctx, root)
+                    .unwrap_or_else(|e| die(&format!("{}: cannot compile it: {e}", s.name)));
                 run_renders(shape, &cfg, &pool, o.warmup, o.reps)
             }
         };
@@ -421,7 +493,7 @@ fn main() {
             saturated,
         );
         if let Some(dir) = &o.pgm {
-            if let Err(e) = write_images(dir, s.name, &stats.image, o.size) {
+            if let Err(e) = write_images(dir, &s.name, &stats.image, o.size) {
                 die(&format!("cannot write images to {}: {e}", dir.display()));
             }
         }
