@@ -269,8 +269,8 @@ timing summarise(const std::vector<double>& ms) {
   return t;
 }
 
-/// Runs the peer on one model file with one evaluator; its own medians.
-/// header receives the peer's first line (Fidget's version and rustc's).
+/// Runs the peer on one model file with one evaluator: its own medians.
+/// header receives Fidget's version and rustc's, from the peer's first line.
 timing run_peer(const std::string& peer, const fs::path& file, const char* evaluator, int size,
                 unsigned threads, int reps, int warmup, std::string& header) {
   const std::string command = shell_quoted(peer) + " --model " + shell_quoted(file.string()) +
@@ -401,7 +401,7 @@ int run(int argc, char** argv) {
                "models"};
   int size = 512, reps = 5, warmup = 1;
   unsigned threads = 2;
-  double jit_cap_ms = 500;
+  double jit_cap_ms = 2000;
   std::string peer, markdown_path, csv_path;
   std::string models_dir = RANGECAST_MODELS_DIR, work_dir = RANGECAST_BENCH_MODELS_WORK;
   std::vector<std::string> names;
@@ -431,8 +431,8 @@ int run(int argc, char** argv) {
                  "Fidget's peer binary (bench/peers/fidget): renders each model with its VM, "
                  "then its JIT, in a process of its own");
   app.add_option("--jit-cap-ms", jit_cap_ms,
-                 "A model on which Fidget's VM takes longer than this gets one JIT render, "
-                 "without warm-up (Fidget's JIT takes about 20 s a render on bear)")
+                 "Fidget's JIT renders a model once first; if that takes longer than this, it "
+                 "is the JIT's time there (the JIT takes about 20 s a render on bear)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--markdown", markdown_path, "Also write the table and verdicts as markdown");
@@ -505,9 +505,9 @@ int run(int argc, char** argv) {
               << ms_text(r.ours.median_ms) << " ms" << std::endl;
     if (!peer.empty()) {
       r.vm = run_peer(peer, in.file, "vm", size, threads, reps, warmup, peer_header);
-      const bool capped = r.vm->median_ms > jit_cap_ms;
-      r.jit = run_peer(peer, in.file, "jit", size, threads, capped ? 1 : reps,
-                       capped ? 0 : warmup, peer_header);
+      r.jit = run_peer(peer, in.file, "jit", size, threads, 1, 0, peer_header);
+      if (r.jit->median_ms <= jit_cap_ms)
+        r.jit = run_peer(peer, in.file, "jit", size, threads, reps, warmup, peer_header);
       std::cerr << "models: " << in.m->title << ": Fidget VM " << ms_text(r.vm->median_ms)
                 << " ms, JIT " << ms_text(r.jit->median_ms) << " ms" << std::endl;
     }
@@ -522,9 +522,9 @@ int run(int argc, char** argv) {
      << renders(reps) << " after " << renders(warmup) << " of warm-up";
   if (!peer.empty())
     md << ". Fidget 0.5.1 (`bench/peers/fidget --model`) renders the same .vm text after ours, "
-          "in a process of its own: its VM, then its JIT, each the same number of renders but "
-          "the JIT on a model where the VM takes over "
-       << ms_text(jit_cap_ms) << " ms: one render, no warm-up";
+          "in a process of its own: its VM, then its JIT, each as many renders, but where one "
+          "JIT render takes over "
+       << ms_text(jit_cap_ms) << " ms that one render is the JIT's time";
   md << ".\n\n| model | ops | rangecast ms | min - max ms | evaluations / px | hits |"
      << (peer.empty() ? "" : " Fidget JIT ms | Fidget VM ms | ours / Fidget's best |")
      << "\n|---|---:|---:|---:|---:|---:|" << (peer.empty() ? "" : "---:|---:|---:|") << '\n';
