@@ -230,8 +230,8 @@ const std::vector<model> models = {
 std::string read_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
-    throw bench_error("'" + path.string() + "': " +
-                      (fs::exists(path, ec) ? "not a regular file" : "no such file") +
+    throw bench_error("'" + path.string() +
+                      "': " + (fs::exists(path, ec) ? "not a regular file" : "no such file") +
                       " (--models-dir sets where colonnade.vm and bear.vm are)");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -290,8 +290,7 @@ timing run_peer(const std::string& peer, const fs::path& file, const char* evalu
       std::getline(words >> std::ws, line);
       const auto version = line.find("fidget "), comma = line.find(','),
                  rustc = line.find("; rustc");
-      if (version != std::string::npos && comma != std::string::npos &&
-          rustc != std::string::npos)
+      if (version != std::string::npos && comma != std::string::npos && rustc != std::string::npos)
         header = line.substr(version, comma - version) + ", " +
                  line.substr(rustc + 2, line.find(';', rustc + 2) - rustc - 2);
     }
@@ -364,17 +363,15 @@ std::string verdicts(const std::vector<row>& rows, bool peer) {
     out << no_peer;
   else
     out << verdict(b512->ours.median_ms <= b512->jit->median_ms,
-                   ms_text(b512->ours.median_ms) + " ms against " +
-                       ms_text(b512->jit->median_ms) + " ms, " +
-                       format("%.2fx", b512->ours.median_ms / b512->jit->median_ms));
+                   ms_text(b512->ours.median_ms) + " ms against " + ms_text(b512->jit->median_ms) +
+                       " ms, " + format("%.2fx", b512->ours.median_ms / b512->jit->median_ms));
   out << "\n- time at 512 balls at most 5x the time at 8: ";
   if (!b8 || !b512)
     out << unmeasured;
   else {
     const double ratio = b512->ours.median_ms / b8->ours.median_ms;
     out << verdict(ratio <= 5, ms_text(b512->ours.median_ms) + " ms / " +
-                                   ms_text(b8->ours.median_ms) + " ms = " +
-                                   format("%.1fx", ratio));
+                                   ms_text(b8->ours.median_ms) + " ms = " + format("%.1fx", ratio));
   }
   for (const char* name : {"colonnade", "bear"}) {
     out << "\n- " << name << " no slower than Fidget's faster evaluator: ";
@@ -442,11 +439,10 @@ int run(int argc, char** argv) {
   if (!peer.empty()) {
     std::error_code ec;
     if (!fs::is_regular_file(peer, ec))
-      throw bench_error("--peer '" + peer + "': " +
-                        (fs::exists(peer, ec) ? "not a regular file" : "no such file") +
+      throw bench_error("--peer '" + peer +
+                        "': " + (fs::exists(peer, ec) ? "not a regular file" : "no such file") +
                         " (cargo build --release in bench/peers/fidget builds it)");
-    if (access(peer.c_str(), X_OK) != 0)
-      throw bench_error("--peer '" + peer + "': not executable");
+    if (access(peer.c_str(), X_OK) != 0) throw bench_error("--peer '" + peer + "': not executable");
   }
   fs::create_directories(work_dir);
 
@@ -459,8 +455,8 @@ int run(int argc, char** argv) {
   };
   std::vector<input> inputs;
   for (const std::string& name : chosen) {
-    const model& m = *std::find_if(models.begin(), models.end(),
-                                   [&](const model& k) { return k.name == name; });
+    const model& m =
+        *std::find_if(models.begin(), models.end(), [&](const model& k) { return k.name == name; });
     fs::path file;
     std::string text;
     if (m.generate) {
@@ -556,9 +552,8 @@ int run(int argc, char** argv) {
     csv << "model,ops,renderer,median_ms,min_ms,max_ms,reps,evals_per_pixel,hits\n";
     const auto line = [&](const row& r, const char* renderer, const timing& t,
                           const std::string& evals) {
-      csv << r.m->name << ',' << r.ops << ',' << renderer << ',' << t.median_ms << ','
-          << t.min_ms << ',' << t.max_ms << ',' << t.reps << ',' << evals << ',' << t.hits
-          << '\n';
+      csv << r.m->name << ',' << r.ops << ',' << renderer << ',' << t.median_ms << ',' << t.min_ms
+          << ',' << t.max_ms << ',' << t.reps << ',' << evals << ',' << t.hits << '\n';
     };
     for (const row& r : rows) {
       line(r, "rangecast", r.ours, format("%.4f", r.evals_per_px));
