@@ -405,6 +405,7 @@ int run(int argc, char** argv) {
   for (const model& m : models)
     names.push_back(m.name);
   std::vector<std::string> chosen = names;
+  bool no_shrink = false;
   app.add_option("--size", size, "Image side in pixels (Fidget: voxels per axis, at least 8)")
       ->check(CLI::Range(8, 8192))
       ->capture_default_str();
@@ -432,6 +433,9 @@ int run(int argc, char** argv) {
                  "is the JIT's time there (the JIT takes about 20 s a render on bear)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_flag("--no-shrink", no_shrink,
+               "Run the whole tape everywhere, not the tape shrunk per region, as "
+               "rangecast-render --no-shrink does (the same roots; for comparison)");
   app.add_option("--markdown", markdown_path, "Also write the table and verdicts as markdown");
   app.add_option("--csv", csv_path, "Also write every timing as CSV");
   CLI11_PARSE(app, argc, argv);
@@ -483,6 +487,7 @@ int run(int argc, char** argv) {
   render_options o;
   o.width = o.height = size;
   o.threads = threads;
+  o.shrink_tapes = !no_shrink;
 
   std::vector<row> rows;
   std::string peer_header;
@@ -513,9 +518,10 @@ int run(int argc, char** argv) {
   std::ostringstream md;
   md << "`bench/models`: " << size << "x" << size << ", " << threads
      << " threads, the box [-1, 1]^3 seen by `rangecast-render --equation @model.vm --box -1,1` "
-        "with its defaults (reduced AA, beams, tapes shrunk per region, verification, outward "
-        "rounding); medians of "
-     << renders(reps) << " after " << renders(warmup) << " of warm-up";
+        "with its defaults (reduced AA, beams, "
+     << (no_shrink ? "but the whole tape everywhere (--no-shrink)" : "tapes shrunk per region")
+     << ", verification, outward rounding); medians of " << renders(reps) << " after "
+     << renders(warmup) << " of warm-up";
   if (!peer.empty())
     md << ". Fidget 0.5.1 (`bench/peers/fidget --model`) renders the same .vm text after ours, "
           "in a process of its own: its VM, then its JIT, each as many renders, but where one "
