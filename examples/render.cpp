@@ -54,7 +54,8 @@ struct settings {
   bool out_dir_given = false;
   std::string output, depth, heatmap, levels; // single-surface outputs
   bool quiet = false, dry_run = false;
-  std::string equation, box, eye, target; // --equation and its view
+  std::string equation, box, eye, target; // --equation (or --model as @FILE) and its view
+  bool model = false;                     // the equation came from --model
   double fov = examples::default_fov;
 };
 
@@ -333,7 +334,7 @@ int report_dry_run(const settings& s, const std::string& what, double bytes) {
 /// --equation's expression: the equation given, or with @FILE the model in
 /// FILE, Fidget's .vm format if its name ends in .vm, else the equation
 /// syntax. A mistake is named with the file, line and column.
-expression read_equation(const std::string& equation) {
+expression read_equation(const std::string& equation, bool from_model) {
   if (equation.empty() || equation[0] != '@') {
     try {
       return parse(equation);
@@ -341,7 +342,8 @@ expression read_equation(const std::string& equation) {
       throw usage_error(std::string("--equation: ") + e.what());
     }
   }
-  const std::string file = equation.substr(1), what = "--equation " + equation + ": ";
+  const std::string file = equation.substr(1),
+                    what = (from_model ? "--model " + file : "--equation " + equation) + ": ";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw usage_error(what + (fs::exists(file, ec) ? "not a regular file" : "no such file"));
@@ -362,7 +364,7 @@ expression read_equation(const std::string& equation) {
 /// defaults), one render, its files and summary; with --dry-run, only the
 /// checks. bytes: its peak_bytes.
 int run_equation(settings& s, double bytes) {
-  const expression h = read_equation(s.equation);
+  const expression h = read_equation(s.equation, s.model);
   if (!(s.fov > 0 && s.fov < 180)) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", s.fov);
@@ -434,7 +436,7 @@ int run(int argc, char** argv) {
       "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
       "  rangecast-render --equation \"x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3\" -o quartic.png\n"
       "  rangecast-render --equation \"sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)\" --box -3,3\n"
-      "  rangecast-render --equation @models/colonnade.vm --box -1,1   a model file\n"
+      "  rangecast-render --model models/colonnade.vm --box -1,1   a model file\n"
       "\n"
       "The defaults are the fastest configuration that proves its hits: reduced\n"
       "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
@@ -456,19 +458,27 @@ int run(int argc, char** argv) {
                      "model in FILE (Fidget's .vm format if it ends in .vm), instead of a Table "
                      "1 surface")
           ->excludes(surface_option);
-  app.add_option("--box", s.box,
+  std::string model;
+  auto* model_option =
+      app.add_option("--model", model,
+                     "Render the model in FILE: Fidget's .vm format if its name ends in .vm, "
+                     "else the equation syntax (the same as --equation @FILE)")
+          ->excludes(surface_option)
+          ->excludes(equation_option);
+  // --box, --eye, --target and --fov go with --equation or --model: checked
+  // after parsing, since CLI11's needs() takes one option, not either.
+  std::vector<CLI::Option*> view_options;
+  view_options.push_back(app.add_option("--box", s.box,
                  "The box for --equation: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1 "
-                 "(default below)")
-      ->needs(equation_option);
-  app.add_option("--eye", s.eye, "The camera's position for --equation: x,y,z (default below)")
-      ->needs(equation_option);
-  app.add_option("--target", s.target,
-                 "The point the camera looks at for --equation: x,y,z (default: the box's "
-                 "centre)")
-      ->needs(equation_option);
-  app.add_option("--fov", s.fov, "The vertical field of view for --equation, in degrees")
-      ->capture_default_str()
-      ->needs(equation_option);
+                 "(default below)"));
+  view_options.push_back(
+      app.add_option("--eye", s.eye, "The camera's position for --equation: x,y,z (default below)"));
+  view_options.push_back(app.add_option(
+      "--target", s.target,
+      "The point the camera looks at for --equation: x,y,z (default: the box's centre)"));
+  view_options.push_back(
+      app.add_option("--fov", s.fov, "The vertical field of view for --equation, in degrees")
+          ->capture_default_str());
   app.add_option("-a,--arithmetic", arith, "ia (interval), aa (affine), raa (reduced affine)")
       ->check(CLI::IsMember(arithmetics))
       ->capture_default_str();
@@ -505,7 +515,8 @@ int run(int argc, char** argv) {
                  "Beam picture for one surface: the tile level each pixel's search started from");
   auto* dir_option = app.add_option("--out-dir", s.out_dir, "Directory for --surface all")
                          ->capture_default_str()
-                         ->excludes(equation_option);
+                         ->excludes(equation_option)
+                         ->excludes(model_option);
   app.add_flag("-q,--quiet", s.quiet, "No progress, no summary lines");
   app.add_flag("--dry-run", s.dry_run,
                "Check the inputs and print the memory the run would need at its peak, then exit "
@@ -542,10 +553,15 @@ int run(int argc, char** argv) {
                       std::to_string(tolerance));
   s.render.tolerance = tolerance;
 
-  if (equation_option->count() > 0) {
-    if (s.output.empty()) s.output = "equation.png";
+  if (model_option->count() > 0) {
+    s.equation = "@" + model;
+    s.model = true;
   }
-  const bool all = s.surface == "all" && equation_option->count() == 0;
+  const bool custom = equation_option->count() > 0 || model_option->count() > 0;
+  for (const CLI::Option* o : view_options)
+    if (o->count() > 0 && !custom) throw usage_error(o->get_name() + " needs --equation or --model");
+  if (custom && s.output.empty()) s.output = "equation.png";
+  const bool all = s.surface == "all" && !custom;
   if (all && !(s.output.empty() && s.depth.empty() && s.heatmap.empty() && s.levels.empty()))
     throw usage_error(
         "--output, --depth, --heatmap and --levels name files for one surface; with --surface "
@@ -587,7 +603,7 @@ int run(int argc, char** argv) {
       throw usage_error("--out-dir '" + s.out_dir + "' is not writable");
   }
   remove_partial_file_on_signals();
-  if (equation_option->count() > 0) return run_equation(s, bytes);
+  if (custom) return run_equation(s, bytes);
   if (s.dry_run) return report_dry_run(s, all ? "--surface all" : "--surface " + s.surface, bytes);
 
   const int tiles = int(names.size());

@@ -174,8 +174,8 @@ foreach(fov 0 180 -3)
   expect_usage_error("fov ${fov}" "--fov must be in \\(0, 180\\) degrees, got ${fov}$" ${eq} --fov ${fov})
 endforeach()
 expect_usage_error("fov not a number" "--fov" ${eq} --fov wide)
-expect_usage_error("box without an equation" "--box requires --equation" -s sphere --size 8 --box -1,1)
-expect_usage_error("eye without an equation" "--eye requires --equation" -s sphere --size 8 --eye 1,2,3)
+expect_usage_error("box without an equation" "--box needs --equation or --model$" -s sphere --size 8 --box -1,1)
+expect_usage_error("eye without an equation" "--eye needs --equation or --model$" -s sphere --size 8 --eye 1,2,3)
 expect_usage_error("equation and surface" "--surface excludes --equation" ${eq} -s sphere)
 expect_usage_error("equation and out-dir" "--equation excludes --out-dir" ${eq} --out-dir .)
 expect_usage_error("equation, bad output" "--output 'x\\.xyz'.*unknown image format" ${eq} -o x.xyz)
@@ -342,11 +342,11 @@ else()
   message(STATUS "ok   equation raa run: a given box, an EXR")
 endif()
 
-# --equation @FILE: models/colonnade.vm (Fidget's .vm format, by its name), and
-# a model in the equation syntax; a mistake in a file names the file, line
-# and column.
+# --model FILE (or --equation @FILE): models/colonnade.vm (Fidget's .vm
+# format, by its name), and a model in the equation syntax; a mistake in a
+# file names the file, line and column.
 fresh_work()
-execute_process(COMMAND "${RENDER}" --equation "@${CMAKE_CURRENT_LIST_DIR}/../models/colonnade.vm"
+execute_process(COMMAND "${RENDER}" --model "${CMAKE_CURRENT_LIST_DIR}/../models/colonnade.vm"
   --box -1,1 --size 16 -o c.png
   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/c.png"
@@ -388,6 +388,13 @@ expect_usage_error("bad .vm file"
   --equation "@${models}/bad.vm" --size 8)
 expect_usage_error("missing model file" "--equation @missing\\.vm: no such file$"
   --equation @missing.vm --size 8)
+expect_usage_error("missing --model file" "--model missing\\.vm: no such file$"
+  --model missing.vm --size 8)
+expect_usage_error("bad --model file"
+  "--model .*/bad\\.vm: unsupported operation 'tan' .* at line 2, column 4$"
+  --model "${models}/bad.vm" --size 8)
+expect_usage_error("--model and --equation" "--equation excludes --model"
+  --model "${models}/bad.vm" --equation x --size 8)
 file(REMOVE_RECURSE "${models}")
 
 # ---- --dry-run and the memory estimate ----
