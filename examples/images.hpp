@@ -86,21 +86,32 @@ inline oiio::ImageBuf color_image(const frame& f, bool linear) {
   return buf;
 }
 
-/// Inclusion evaluations per pixel on a log scale from 0 to most (higher
-/// costs saturate), through the inferno map: one scale for several frames.
-inline oiio::ImageBuf cost_image(const frame& f, double most) {
+/// What a heatmap shows per pixel: inclusion evaluations, or (a surface
+/// with a tape) the tape instructions they ran.
+enum class cost_measure { evaluations, instructions };
+
+inline const std::vector<float>& cost_of(const frame& f, cost_measure m) {
+  return m == cost_measure::instructions ? f.instructions : f.cost;
+}
+
+/// A cost per pixel on a log scale from 0 to most (higher costs saturate),
+/// through the inferno map: one scale for several frames.
+inline oiio::ImageBuf cost_image(const frame& f, double most,
+                                 cost_measure m = cost_measure::evaluations) {
+  const std::vector<float>& cost = cost_of(f, m);
   most = std::max(1.0, most);
   oiio::ImageBuf gray(oiio::ImageSpec(f.width, f.height, 1, oiio::TypeDesc::FLOAT));
-  std::vector<float> v(f.cost.size());
+  std::vector<float> v(cost.size());
   for (std::size_t k = 0; k < v.size(); ++k)
-    v[k] = float(std::min(1.0, std::log1p(double(f.cost[k])) / std::log1p(most)));
+    v[k] = float(std::min(1.0, std::log1p(double(cost[k])) / std::log1p(most)));
   gray.set_pixels(gray.roi(), oiio::TypeDesc::FLOAT, v.data());
   return oiio::ImageBufAlgo::color_map(gray, 0, "inferno");
 }
 
-/// Inclusion evaluations per pixel on a log scale, through the inferno map.
-inline oiio::ImageBuf cost_image(const frame& f) {
-  return cost_image(f, *std::max_element(f.cost.begin(), f.cost.end()));
+/// A cost per pixel on a log scale, through the inferno map.
+inline oiio::ImageBuf cost_image(const frame& f, cost_measure m = cost_measure::evaluations) {
+  const std::vector<float>& cost = cost_of(f, m);
+  return cost_image(f, *std::max_element(cost.begin(), cost.end()), m);
 }
 
 /// The colour status_image gives a pixel status, in sRGB: a miss is the

@@ -56,6 +56,7 @@ struct settings {
   bool quiet = false, dry_run = false;
   std::string equation, box, eye, target; // --equation (or --model as @FILE) and its view
   bool model = false;                     // the equation came from --model
+  cost_measure heatmap_of = cost_measure::evaluations;
   double fov = examples::default_fov;
 };
 
@@ -292,7 +293,7 @@ void write_outputs(const frame& f, const settings& s) {
     write_file(color, s.output, format_for(s.output));
   }
   if (!s.heatmap.empty()) {
-    oiio::ImageBuf cost = cost_image(f);
+    oiio::ImageBuf cost = cost_image(f, s.heatmap_of);
     write_file(cost, s.heatmap, format_for(s.heatmap));
   }
   if (!s.depth.empty()) {
@@ -308,11 +309,16 @@ void write_outputs(const frame& f, const settings& s) {
 /// One line of what a render did.
 void print_summary(const std::string& name, const render_options& o, const frame& f) {
   const auto& t = f.totals;
-  std::printf("%-18s %-3s %-15s %-8s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px  hits %6zu "
+  // A tape's instructions per pixel, where there is a tape.
+  char instructions[48] = "";
+  if (t.instructions > 0)
+    std::snprintf(instructions, sizeof instructions, " %9.0f instr/px",
+                  double(t.instructions) / double(t.pixels));
+  std::printf("%-18s %-3s %-15s %-8s %4dx%-4d %8.1f ms %7.2f Mrays/s %7.2f evals/px%s  hits %6zu "
               "(%.1f%% verified)\n",
               name.c_str(), to_string(o.arith), to_string(o.method), o.beams ? "beams" : "per-ray",
               f.width, f.height, t.seconds * 1e3, double(t.pixels) / t.seconds / 1e6,
-              double(t.inclusion_evaluations()) / double(t.pixels), t.hits,
+              double(t.inclusion_evaluations()) / double(t.pixels), instructions, t.hits,
               t.hits ? 100.0 * double(t.status_counts[int(pixel_status::verified)]) / double(t.hits)
                      : 0.0);
   std::fflush(stdout);
@@ -509,8 +515,16 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("-o,--output", s.output, "Image file for one surface (format from the extension)");
   app.add_option("--depth", s.depth, "Depth image for one surface (float, e.g. .exr)");
-  app.add_option("--heatmap", s.heatmap,
-                 "Cost heatmap for one surface (inclusion evaluations per pixel)");
+  auto* heatmap_option = app.add_option(
+      "--heatmap", s.heatmap,
+      "Cost heatmap for one surface (inclusion evaluations per pixel, or see --heatmap-of)");
+  std::string heatmap_of = "evaluations";
+  app.add_option("--heatmap-of", heatmap_of,
+                 "What --heatmap shows: evaluations (inclusions per pixel) or instructions (an "
+                 "equation's or model's tape instructions per pixel)")
+      ->check(CLI::IsMember({"evaluations", "instructions"}))
+      ->needs(heatmap_option)
+      ->capture_default_str();
   app.add_option("--levels", s.levels,
                  "Beam picture for one surface: the tile level each pixel's search started from");
   auto* dir_option = app.add_option("--out-dir", s.out_dir, "Directory for --surface all")
@@ -553,6 +567,7 @@ int run(int argc, char** argv) {
                       std::to_string(tolerance));
   s.render.tolerance = tolerance;
 
+  if (heatmap_of == "instructions") s.heatmap_of = cost_measure::instructions;
   if (model_option->count() > 0) {
     s.equation = "@" + model;
     s.model = true;
@@ -561,6 +576,9 @@ int run(int argc, char** argv) {
   for (const CLI::Option* o : view_options)
     if (o->count() > 0 && !custom) throw usage_error(o->get_name() + " needs --equation or --model");
   if (custom && s.output.empty()) s.output = "equation.png";
+  if (s.heatmap_of == cost_measure::instructions && !custom)
+    throw usage_error("--heatmap-of instructions needs --equation or --model: the Table 1 "
+                      "surfaces are compiled, with no tape to count");
   const bool all = s.surface == "all" && !custom;
   if (all && !(s.output.empty() && s.depth.empty() && s.heatmap.empty() && s.levels.empty()))
     throw usage_error(

@@ -163,6 +163,9 @@ struct render_totals {
   std::size_t status_counts[5] = {}; ///< by pixel_status
   std::size_t singular_normals = 0;  ///< hits where the gradient vanished
   std::size_t beam_evaluations = 0;  ///< chunk inclusions of the tile pass (beams)
+  /// Tape instructions run, every evaluation's (a surface with a tape, such
+  /// as a parsed expression; 0 for any other).
+  std::size_t instructions = 0;
   double seconds = 0;                ///< wall time of the render
   /// Every inclusion evaluated: the rays' (F and G) and the tiles'.
   std::size_t inclusion_evaluations() const noexcept {
@@ -179,6 +182,9 @@ struct frame {
   /// an equal share of each tile inclusion among the tile's pixels that meet
   /// the box, so that the cost sums to totals.inclusion_evaluations().
   std::vector<float> cost;
+  /// For a surface with a tape: the tape instructions run per pixel, shared
+  /// out as cost is (summing to totals.instructions); else 0.
+  std::vector<float> instructions;
   std::vector<pixel_status> status;
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
   /// With beams: 1 + the level of the tile whose front the pixel's search
@@ -188,7 +194,7 @@ struct frame {
 
   /// The memory a frame takes per pixel, for estimates before a render.
   static constexpr std::size_t bytes_per_pixel = sizeof(glm::vec3) + sizeof(double) +
-                                                 sizeof(float) + sizeof(pixel_status) +
+                                                 2 * sizeof(float) + sizeof(pixel_status) +
                                                  2 * sizeof(std::uint8_t);
 };
 
@@ -255,6 +261,7 @@ struct along_ray<tape_ref> {
 
   template <class V>
   auto operator()(const V& t) const {
+    if (h.pieces) h.pieces->instructions += current->operations();
     return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
   }
   void select(std::uint32_t k) const {
@@ -264,8 +271,9 @@ struct along_ray<tape_ref> {
   }
   template <class V>
   V recording(const V& t) const {
-    if (!h.pieces || current->choices() == 0) return (*this)(t);
+    if (!h.pieces || !h.pieces->shrink || current->choices() == 0) return (*this)(t);
     recorded = true;
+    h.pieces->instructions += current->operations();
     return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z,
                       h.pieces->record);
   }
@@ -378,6 +386,7 @@ inline frame blank_frame(const scene& s, int width, int height) {
     out.color.assign(n, glm::vec3(s.background));
     out.depth.assign(n, std::numeric_limits<double>::infinity());
     out.cost.assign(n, 0);
+    out.instructions.assign(n, 0);
     out.status.assign(n, pixel_status::miss);
     out.singular.assign(n, 0);
     out.beam_level.assign(n, 0);
@@ -440,10 +449,14 @@ namespace detail {
 template <class X, class H>
 class pixel_search {
 public:
-  /// `shared`: what the tile pass spent on the pixel (0 without beams).
+  /// `shared`: what the tile pass spent on the pixel, in inclusions and
+  /// instructions (0 without beams); `counter`: the instructions its thread
+  /// has run (tape_pieces), or null.
   pixel_search(const scene& s, const root_options& ro, frame& out, std::size_t k,
-               const glm::dvec3& dir, double shared) noexcept
-      : s_(s), ro_(ro), out_(out), k_(k), dir_(dir), shared_(shared) {}
+               const glm::dvec3& dir, double shared, double shared_instructions,
+               const std::size_t* counter) noexcept
+      : s_(s), ro_(ro), out_(out), k_(k), dir_(dir), shared_(shared),
+        shared_instructions_(shared_instructions), counter_(counter) {}
 
   /// Searches [lo, hi] with h, if the parts before held no root: false
   /// once one has (the pixel is drawn, with h's normal). The parts must
@@ -454,28 +467,35 @@ public:
     if (!(lo <= hi) || (hi <= searched_ && started_)) return true;
     started_ = true;
     searched_ = hi;
+    const std::size_t run_before = counter_ ? *counter_ : 0;
     root_options left = ro_;
     left.max_evaluations -= std::min(left.max_evaluations, stats_.inclusion_evaluations());
     auto result = cast_ray<X>(h, s_.view.eye, dir_, lo, hi, left);
     stats_ += result.stats;
-    if (!result.root) return true;
-    pending_ = false;
-    const double t = result.root->t;
-    out_.status[k_] = pixel_status(1 + int(result.root->status));
-    out_.depth[k_] = t;
-    const glm::dvec3 p = s_.view.eye + t * dir_;
-    const auto normal = surface_normal(h, p);
-    out_.singular[k_] = !normal;
-    out_.color[k_] = glm::vec3(shade(s_, normal.value_or(-dir_), dir_));
-    return false;
+    if (result.root) {
+      pending_ = false;
+      const double t = result.root->t;
+      out_.status[k_] = pixel_status(1 + int(result.root->status));
+      out_.depth[k_] = t;
+      const glm::dvec3 p = s_.view.eye + t * dir_;
+      const auto normal = surface_normal(h, p);
+      out_.singular[k_] = !normal;
+      out_.color[k_] = glm::vec3(shade(s_, normal.value_or(-dir_), dir_));
+    }
+    if (counter_) instructions_ += *counter_ - run_before;
+    return pending_;
   }
-  void share(double cost) noexcept { shared_ += cost; }
+  void share(double cost, double instructions) noexcept {
+    shared_ += cost;
+    shared_instructions_ += instructions;
+  }
   void stop() noexcept { pending_ = false; }
   bool pending() const noexcept { return pending_; }
   /// The pixel's cost, and its evaluations added to `stats`.
   void finish(root_stats& stats) const {
     stats += stats_;
     out_.cost[k_] = float(shared_ + double(stats_.inclusion_evaluations()));
+    out_.instructions[k_] = float(shared_instructions_ + double(instructions_));
   }
 
 private:
@@ -484,7 +504,9 @@ private:
   frame& out_;
   std::size_t k_;
   glm::dvec3 dir_;
-  double shared_;
+  double shared_, shared_instructions_;
+  const std::size_t* counter_;
+  std::size_t instructions_ = 0;
   root_stats stats_{};
   double searched_ = -std::numeric_limits<double>::infinity();
   bool pending_ = true, started_ = false;
@@ -545,6 +567,24 @@ const H& with_pieces(const H& h, tape_pieces*) {
 }
 inline tape_ref with_pieces(const tape_ref& h, tape_pieces* pieces) { return {h.code, pieces}; }
 
+/// One thread's tape_pieces each, shrinking or not (they count instructions
+/// either way).
+inline std::vector<tape_pieces> pieces_for(unsigned workers, bool shrink) {
+  std::vector<tape_pieces> pieces(workers);
+  for (tape_pieces& p : pieces)
+    p.shrink = shrink;
+  return pieces;
+}
+
+/// Where h counts the instructions it runs: a tape's pieces, or nowhere.
+template <class H>
+const std::size_t* counter_of(const H& h) {
+  if constexpr (std::same_as<H, tape_ref>)
+    return h.pieces ? &h.pieces->instructions : nullptr;
+  else
+    return nullptr;
+}
+
 /// Without beams: rows go to whichever thread is free, each worker keeping
 /// its own counts; every ray is searched from its box entry.
 template <class X, class H>
@@ -552,13 +592,14 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
   const render_options& o = job.o;
   const unsigned workers = worker_count(std::size_t(o.height), o.threads);
   stats.resize(workers);
-  std::vector<tape_pieces> pieces(shrink ? workers : 0);
+  std::vector<tape_pieces> pieces = pieces_for(workers, shrink);
   parallel_for(
       std::size_t(o.height), o.threads,
       [&](std::size_t row, unsigned worker) {
         // A reference: for a tape a temporary ref, for any other h h itself,
         // not a copy per row.
-        const H& surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        const H& surface = with_pieces(h, &pieces[worker]);
+        const std::size_t* counter = counter_of(surface);
         const int j = int(row);
         for (int i = 0; i < o.width; ++i) {
           const glm::dvec3 dir = job.plane.direction(i, j);
@@ -566,12 +607,14 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
           if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
           pixel_search<X, H> pixel(job.s, job.ro, job.out,
                                    std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir,
-                                   0.0);
+                                   0.0, 0.0, counter);
           pixel.search(surface, t0, t1);
           pixel.finish(stats[worker]);
         }
       },
       o.progress);
+  for (const tape_pieces& p : pieces)
+    job.out.totals.instructions += p.instructions;
 }
 
 /// The rays of the pixels of tile t, for the tile pass: directions, search
@@ -606,6 +649,7 @@ struct leaf_caster {
   std::vector<beam_ray>& rays;
   std::vector<pixel_search<X, H>>& searches; // the tile's, row-major
   root_stats& stats;
+  const std::size_t* counter;
 
   beam_ray& ray(int i, int j) const {
     return rays[std::size_t(j - top.j0) * std::size_t(top.width()) + std::size_t(i - top.i0)];
@@ -620,7 +664,7 @@ struct leaf_caster {
         if (!r.active()) continue;
         searches.emplace_back(job.s, job.ro, job.out,
                               std::size_t(j) * std::size_t(job.o.width) + std::size_t(i), r.dir,
-                              r.shared);
+                              r.shared, r.shared_instructions, counter);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
@@ -630,7 +674,7 @@ struct leaf_caster {
     return pending;
   }
   /// The pixels without a root search the depths [lo, hi], cut to their rays.
-  bool next(const pixel_tile& t, const H& h, double lo, double hi, std::size_t cost) {
+  bool next(const pixel_tile& t, const H& h, double lo, double hi, const tile_cost& cost) {
     share(cost);
     bool left = false;
     std::size_t n = 0;
@@ -647,19 +691,21 @@ struct leaf_caster {
       }
     return left;
   }
-  void finish(const pixel_tile&, std::size_t cost) {
+  void finish(const pixel_tile&, const tile_cost& cost) {
     share(cost);
     for (const auto& p : searches)
       p.finish(stats);
   }
   /// Tile inclusions made for the pixels without a root: theirs.
-  void share(std::size_t cost) {
-    if (cost == 0) return;
+  void share(const tile_cost& cost) {
+    if (cost.evaluations == 0 && cost.instructions == 0) return;
     std::size_t pending = 0;
     for (const auto& p : searches)
       pending += p.pending();
     for (auto& p : searches)
-      if (p.pending()) p.share(double(cost) / double(pending));
+      if (p.pending())
+        p.share(double(cost.evaluations) / double(pending),
+                double(cost.instructions) / double(pending));
   }
 };
 
@@ -685,8 +731,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   std::vector<std::size_t> tile_evaluations(workers);
   std::vector<std::vector<beam_ray>> buffers(workers);
   std::vector<tile_tapes> tapes(shrink ? workers : 0);
+  std::vector<tape_pieces> pieces = pieces_for(workers, shrink);
   std::vector<std::vector<pixel_search<X, H>>> searches(workers);
-  std::vector<tape_pieces> pieces(shrink ? workers : 0);
   using B = beam_number_t<X>;
   parallel_for(
       tiles_x * tiles_y, o.threads,
@@ -699,12 +745,13 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         const auto ray = [&](int i, int j) -> const beam_ray& {
           return rays[std::size_t(j - j0) * std::size_t(top.width()) + std::size_t(i - i0)];
         };
-        const H& surface = with_pieces(h, shrink ? &pieces[worker] : nullptr);
+        const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
                              shrink ? &tapes[worker] : nullptr);
-        leaf_caster<X, H> cast_leaf{job, top, rays, searches[worker], stats[worker]};
+        leaf_caster<X, H> cast_leaf{job,           top, rays, searches[worker], stats[worker],
+                                    counter_of(surface)};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
@@ -714,6 +761,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
       o.progress);
   for (const std::size_t e : tile_evaluations)
     job.out.totals.beam_evaluations += e;
+  for (const tape_pieces& p : pieces)
+    job.out.totals.instructions += p.instructions;
 }
 
 template <class X, class H>

@@ -320,6 +320,8 @@ struct tape_pieces {
   std::vector<tape> tapes;
   tape_record record;
   tape_scratch scratch;
+  bool shrink = true;            ///< false: the searches run the tape they are given
+  std::size_t instructions = 0;  ///< run by every evaluation through these pieces
 };
 
 } // namespace detail
@@ -329,9 +331,10 @@ struct tape_pieces {
 /// root search along a ray shrinks it further per piece (along_ray).
 struct tape_ref {
   const tape* code;
-  detail::tape_pieces* pieces = nullptr;
+  detail::tape_pieces* pieces = nullptr; ///< also counts the instructions run
   template <tape_number X>
   X operator()(const X& x, const X& y, const X& z) const {
+    if (pieces) pieces->instructions += code->operations();
     return (*code)(x, y, z);
   }
 };

@@ -132,6 +132,7 @@ struct beam_ray {
   double front = 0;              ///< every depth s below this is proven empty
   double reach = 0;              ///< the end of the last chunk not proven empty
   double shared = 0;             ///< tile evaluations shared out to this pixel
+  double shared_instructions = 0; ///< and the tape instructions they ran
   std::uint8_t level = 0;        ///< 1 + the level of the tile whose front it got
   bool active() const noexcept { return t0 <= t1; }
   /// What is left of the ray for its own search once the tile pass is done:
@@ -176,6 +177,12 @@ struct tile_piece {
   double lo, hi;
   tape_ref h;
   int owner, depth;
+};
+
+/// What some chunk inclusions of a tile cost: their number and the tape
+/// instructions they ran (0 for a surface without a tape).
+struct tile_cost {
+  std::size_t evaluations = 0, instructions = 0;
 };
 
 /// What one thread keeps for the tile pass over a tape with min and max:
@@ -226,7 +233,7 @@ public:
   ///    some pixel of the tile has found no root;
   ///  - leaf.next(tile, h, lo, hi, cost), while that holds: those pixels
   ///    search the depths [lo, hi] (past their reaches) with h, and share
-  ///    `cost` more chunk inclusions; the same answer;
+  ///    `cost` (a tile_cost) of the chunk inclusions made for them;
   ///  - leaf.finish(tile, cost): the pixels without a root share `cost`.
   /// Every depth between those parts was proven empty. Returns the number
   /// of chunk inclusions evaluated.
@@ -307,18 +314,33 @@ private:
     return std::max(u_[t.i1 - 1] - u_[t.i0], v_[t.j0] - v_[t.j1 - 1]);
   }
 
+  /// What the pass has cost so far.
+  tile_cost cost_so_far() const noexcept {
+    std::size_t run = 0;
+    if constexpr (shrinkable)
+      if (h_.pieces) run = h_.pieces->instructions;
+    return {evaluations_, run};
+  }
+  static tile_cost since(const tile_cost& before, const tile_cost& now) noexcept {
+    return {now.evaluations - before.evaluations, now.instructions - before.instructions};
+  }
+
   bool smallest(const pixel_tile& t) const {
     return t.width() <= settings_.smallest && t.height() <= settings_.smallest;
   }
 
-  /// Each pixel of t: its share of the tile's cost, front, reach and level,
-  /// and with `narrow`, its own part of the last chunk (narrow_pixel).
-  void hand_over(const pixel_tile& t, double share, double front, double reach, int level,
-                 bool narrow) {
+  /// Each pixel of t: its share of the tile's cost (among its `active`
+  /// pixels), front, reach and level, and with `narrow`, its own part of
+  /// the last chunk (narrow_pixel).
+  void hand_over(const pixel_tile& t, const tile_cost& cost, int active, double front,
+                 double reach, int level, bool narrow) {
+    const double share = double(cost.evaluations) / active,
+                 instructions = double(cost.instructions) / active;
     for (int j = t.j0; j < t.j1; ++j)
       for (int i = t.i0; i < t.i1; ++i) {
         beam_ray& r = ray(i, j);
         r.shared += share;
+        r.shared_instructions += instructions;
         r.front = front;
         r.reach = reach;
         r.level = std::uint8_t(level);
@@ -344,7 +366,7 @@ private:
     double s_a, s_b;
     int active;
     if (!depth_range(t, s_a, s_b, active)) return;
-    const std::size_t before = evaluations_;
+    const tile_cost before = cost_so_far();
     double reach = s_b;
     last_.valid = false;
     const tile_rays rays = rays_of(t);
@@ -356,12 +378,12 @@ private:
         prepare_band(t);
         narrow_pixels = band_.valid;
       }
-    hand_over(t, double(evaluations_ - before) / active, s, reach, level, narrow_pixels);
+    hand_over(t, since(before, cost_so_far()), active, s, reach, level, narrow_pixels);
     if (done || leaf_tile) {
       // The pixels search from their fronts: up to their reaches first (the
       // surface the tile could not exclude is there), then the rest.
-      if (leaf.first(t, h_)) leaf.next(t, h_, -inf, inf, 0);
-      leaf.finish(t, 0);
+      if (leaf.first(t, h_)) leaf.next(t, h_, -inf, inf, tile_cost{});
+      leaf.finish(t, tile_cost{});
       return;
     }
     quarters(t, [&](const pixel_tile& q) { descend(q, s, step, level + 1, leaf); });
@@ -389,7 +411,7 @@ private:
       p.lo = std::max(p.lo, s_a);
       p.hi = std::min(p.hi, s_b);
     }
-    const std::size_t before = evaluations_;
+    const tile_cost before = cost_so_far();
     const tile_rays rays = rays_of(t);
     const bool leaf_tile = smallest(t);
     std::size_t spent = 0; // of the budget
@@ -399,12 +421,12 @@ private:
       // The quarters take the stalled piece from the stack with the rest.
       if (front) stack.push_back(*front);
       const bool done = stack.empty();
-      hand_over(t, double(evaluations_ - before) / active, done ? s_b : stack.back().lo,
+      hand_over(t, since(before, cost_so_far()), active, done ? s_b : stack.back().lo,
                 done ? s_b : stack.back().hi, level, false);
       if (done) {
         // Every ray of the tile proven empty: its pixels get their costs.
         leaf.first(t, h_);
-        leaf.finish(t, 0);
+        leaf.finish(t, tile_cost{});
         return;
       }
       quarters(t, [&](const pixel_tile& q) {
@@ -425,12 +447,12 @@ private:
       front = stack.back();
       stack.pop_back();
     }
-    hand_over(t, double(evaluations_ - before) / active, front ? front->lo : s_b,
+    hand_over(t, since(before, cost_so_far()), active, front ? front->lo : s_b,
               front ? front->hi : s_b, level, narrow_pixels);
     bool pending = leaf.first(t, front ? front->h : h_);
-    std::size_t cut_from = evaluations_;
+    tile_cost cut_from = cost_so_far();
     while (pending && !stack.empty()) {
-      cut_from = evaluations_;
+      cut_from = cost_so_far();
       std::optional<tile_piece> next = cut_to_stall(t, rays, level, s_b, spent);
       if (!next) {
         // The budget is spent (the pieces left go as they are), or the rest
@@ -439,10 +461,10 @@ private:
         next = stack.back();
         stack.pop_back();
       }
-      pending = leaf.next(t, next->h, next->lo, next->hi, evaluations_ - cut_from);
-      cut_from = evaluations_;
+      pending = leaf.next(t, next->h, next->lo, next->hi, since(cut_from, cost_so_far()));
+      cut_from = cost_so_far();
     }
-    leaf.finish(t, evaluations_ - cut_from);
+    leaf.finish(t, since(cut_from, cost_so_far()));
   }
 
   /// Cuts the pieces of `stack` (this tile's, at `level`) front first until
@@ -462,6 +484,7 @@ private:
       double lo = p.lo, hi = p.hi;
       ++evaluations_;
       const auto eval = [&](const auto& x, const auto& y, const auto& z) {
+        h_.pieces->instructions += p.h.code->operations();
         return (*p.h.code)(x, y, z, record);
       };
       if (test(rays, lo, hi, eval) == chunk::empty) continue;
