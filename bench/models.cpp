@@ -3,7 +3,7 @@
 // balls (N = 1, 8, 64, 512, seeded), Fidget's colonnade.vm and bear.vm, and
 // two models of ours that mix min, max and smooth parts. Each is one text in
 // Fidget's .vm format, read by rangecast::parse_vm and rendered as
-// `rangecast-render --equation @model.vm --box -1,1` renders it (the same
+// `rangecast-render --model model.vm --box -1,1` renders it (the same
 // camera, the renderer's defaults); with --peer, Fidget (bench/peers/fidget)
 // renders the same text over the same box, in a process of its own. Prints
 // medians, evaluations per pixel, hits, and the targets as verdicts.
@@ -325,7 +325,7 @@ struct row {
   const model* m;
   std::size_t ops = 0;
   timing ours;
-  double evals_per_px = 0;
+  double evals_per_px = 0, instructions_per_px = 0;
   std::optional<timing> jit, vm;
 
   /// Fidget's faster evaluator here: its name and time.
@@ -491,7 +491,7 @@ int run(int argc, char** argv) {
   std::vector<row> rows;
   std::string peer_header;
   for (const input& in : inputs) {
-    row r{in.m, in.h.operations(), {}, 0, std::nullopt, std::nullopt};
+    row r{in.m, in.h.operations(), {}, 0, 0, std::nullopt, std::nullopt};
     std::vector<double> ms;
     frame f;
     for (int k = -warmup; k < reps; ++k) {
@@ -501,6 +501,7 @@ int run(int argc, char** argv) {
     r.ours = summarise(ms);
     r.ours.hits = f.totals.hits;
     r.evals_per_px = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);
+    r.instructions_per_px = double(f.totals.instructions) / double(f.totals.pixels);
     std::cerr << "models: " << in.m->title << " (" << r.ops << " ops): rangecast "
               << ms_text(r.ours.median_ms) << " ms" << std::endl;
     if (!peer.empty()) {
@@ -516,7 +517,7 @@ int run(int argc, char** argv) {
 
   std::ostringstream md;
   md << "`bench/models`: " << size << "x" << size << ", " << threads
-     << " threads, the box [-1, 1]^3 seen by `rangecast-render --equation @model.vm --box -1,1` "
+     << " threads, the box [-1, 1]^3 seen by `rangecast-render --model model.vm --box -1,1` "
         "with its defaults (reduced AA, beams, "
      << (no_shrink ? "but the whole tape everywhere (--no-shrink)" : "tapes shrunk per region")
      << ", verification, outward rounding); medians of " << renders(reps) << " after "
@@ -526,13 +527,15 @@ int run(int argc, char** argv) {
           "in a process of its own: its VM, then its JIT, each as many renders, but where one "
           "JIT render takes over "
        << ms_text(jit_cap_ms) << " ms that one render is the JIT's time";
-  md << ".\n\n| model | ops | rangecast ms | min - max ms | evaluations / px | hits |"
+  md << ".\n\n| model | ops | rangecast ms | min - max ms | evaluations / px | instructions / px "
+        "| hits |"
      << (peer.empty() ? "" : " Fidget JIT ms | Fidget VM ms | ours / Fidget's best |")
-     << "\n|---|---:|---:|---:|---:|---:|" << (peer.empty() ? "" : "---:|---:|---:|") << '\n';
+     << "\n|---|---:|---:|---:|---:|---:|---:|" << (peer.empty() ? "" : "---:|---:|---:|") << '\n';
   for (const row& r : rows) {
     md << "| " << r.m->title << " | " << r.ops << " | " << ms_text(r.ours.median_ms) << " | "
        << ms_text(r.ours.min_ms) << " - " << ms_text(r.ours.max_ms) << " | "
-       << format("%.2f", r.evals_per_px) << " | " << r.ours.hits << " |";
+       << format("%.2f", r.evals_per_px) << " | " << format("%.0f", r.instructions_per_px)
+       << " | " << r.ours.hits << " |";
     if (!peer.empty())
       md << ' ' << ms_text(r.jit->median_ms) << (r.jit->reps == 1 && reps > 1 ? " (1 render)" : "")
          << " | " << ms_text(r.vm->median_ms) << " | "
@@ -554,16 +557,19 @@ int run(int argc, char** argv) {
   if (!markdown_path.empty()) write_file(markdown_path, md.str());
   if (!csv_path.empty()) {
     std::ostringstream csv;
-    csv << "model,ops,renderer,median_ms,min_ms,max_ms,reps,evals_per_pixel,hits\n";
+    csv << "model,ops,renderer,median_ms,min_ms,max_ms,reps,evals_per_pixel,"
+           "instructions_per_pixel,hits\n";
     const auto line = [&](const row& r, const char* renderer, const timing& t,
-                          const std::string& evals) {
+                          const std::string& evals, const std::string& instructions) {
       csv << r.m->name << ',' << r.ops << ',' << renderer << ',' << t.median_ms << ',' << t.min_ms
-          << ',' << t.max_ms << ',' << t.reps << ',' << evals << ',' << t.hits << '\n';
+          << ',' << t.max_ms << ',' << t.reps << ',' << evals << ',' << instructions << ','
+          << t.hits << '\n';
     };
     for (const row& r : rows) {
-      line(r, "rangecast", r.ours, format("%.4f", r.evals_per_px));
-      if (r.jit) line(r, "fidget-jit", *r.jit, "none");
-      if (r.vm) line(r, "fidget-vm", *r.vm, "none");
+      line(r, "rangecast", r.ours, format("%.4f", r.evals_per_px),
+           format("%.1f", r.instructions_per_px));
+      if (r.jit) line(r, "fidget-jit", *r.jit, "none", "none");
+      if (r.vm) line(r, "fidget-vm", *r.vm, "none", "none");
     }
     write_file(csv_path, csv.str());
   }

@@ -95,5 +95,49 @@ TEST_CASE("without min or max, shrinking changes nothing", "[raycast][shrink]") 
     CHECK(whole.depth == shrunk.depth);
     CHECK(whole.status == shrunk.status);
     CHECK(whole.cost == shrunk.cost);
+    CHECK(whole.instructions == shrunk.instructions);
+    CHECK(whole.totals.instructions == shrunk.totals.instructions);
   }
+}
+
+TEST_CASE("instructions per pixel: counted for tapes, and shrinking runs fewer",
+          "[raycast][shrink]") {
+  // 27 balls on a grid: near any one, the other 26 are decided away.
+  std::string text = "min(";
+  for (int k = 0; k < 27; ++k)
+    text += (k ? ", " : "") + std::string("sqrt((x - ") + std::to_string(0.8 * (k % 3 - 1)) +
+            ")^2 + (y - " + std::to_string(0.8 * (k / 3 % 3 - 1)) + ")^2 + (z - " +
+            std::to_string(0.8 * (k / 9 - 1)) + ")^2) - 0.3";
+  text += ")";
+  const expression h = parse(text);
+  const scene s = model_view();
+  for (const bool beams : {true, false}) {
+    INFO((beams ? "beams" : "per ray"));
+    render_options o;
+    o.width = o.height = 48;
+    o.beams = beams;
+    o.shrink_tapes = false;
+    const frame whole = render<reduced_affine<>>(h, s, o);
+    o.shrink_tapes = true;
+    const frame shrunk = render<reduced_affine<>>(h, s, o);
+    check_frame(whole, s, o);
+    check_frame(shrunk, s, o);
+    CHECK(whole.totals.hits == shrunk.totals.hits);
+    // The whole tape runs all of itself on every evaluation, the normals'
+    // and point checks' included: at least its length per inclusion.
+    CHECK(double(whole.totals.instructions) >=
+          double(h.operations()) * double(whole.totals.inclusion_evaluations()));
+    CHECK(shrunk.totals.instructions > 0);
+    // Per ray each search starts on the whole tape; the tiles hand theirs
+    // over shrunk.
+    CHECK(shrunk.totals.instructions * (beams ? 4 : 1) < whole.totals.instructions);
+  }
+  // A compiled surface has no tape to count.
+  render_options o;
+  o.width = o.height = 16;
+  const frame lambda = render<reduced_affine<>>(
+      [](const auto& x, const auto& y, const auto& z) { return x * x + y * y + z * z - 1.0; },
+      model_view(), o);
+  CHECK(lambda.totals.hits > 0);
+  CHECK(lambda.totals.instructions == 0);
 }

@@ -132,6 +132,12 @@ inline void check_frame(const frame& f, const scene& s, const render_options& o)
   // to float rounding.
   CHECK(std::abs(cost - double(t.inclusion_evaluations())) <=
         1e-5 * double(t.inclusion_evaluations()) + 1e-3);
+  // Instructions (a tape's; 0 for any other surface) are shared out alike.
+  double instructions = 0;
+  for (const float i : f.instructions)
+    instructions += i;
+  CHECK(f.instructions.size() == n);
+  CHECK(std::abs(instructions - double(t.instructions)) <= 1e-5 * double(t.instructions) + 1e-3);
   if (!o.beams) CHECK(t.beam_evaluations == 0);
   CHECK(t.singular_normals == singular);
   CHECK(t.singular_normals <= t.hits);

@@ -199,6 +199,39 @@ TEST_CASE("shrinking: known answers", "[tape]") {
     CHECK(shrink(parse("min(sqrt(y) - 10, x)"), iv(0, 1), iv(-1, 1), iv(0)) ==
           parse("sqrt(y) - 10").operations());
   }
+  SECTION("a loser whose sign the tape fixes is decided, whatever its enclosure says") {
+    // The sum of squares near the origin, in AA: an enclosure dipping below
+    // 0 (the three linearized squares' errors add up), so sqrt may leave
+    // its domain by what the enclosure alone says; by construction it never
+    // does, and the small ball loses to the big one everywhere here.
+    const expression h =
+        parse("min(sqrt(x^2 + y^2 + z^2) - 0.01, sqrt((x - 10)^2 + y^2 + z^2) - 20)");
+    using A = affine<double, 3>;
+    const A x(0.0, 1.0, noise_symbol::fresh()), y(0.0, 1.0, noise_symbol::fresh()),
+        z(0.0, 1.0, noise_symbol::fresh());
+    const A squares = sqr(x - 0.3) + sqr(y + 0.2) + sqr(z - 0.1);
+    REQUIRE(to_interval(squares).lower() < 0); // what makes this a test
+    const expression near = parse("min(sqrt((x - 0.3)^2 + (y + 0.2)^2 + (z - 0.1)^2) - 0.01, "
+                                  "sqrt((x - 10)^2 + y^2 + z^2) - 20)");
+    (void)near.as_tape()(x, y, z, record);
+    CHECK(record.decided == 1);
+    CHECK(record.choices[0] == detail::tape_choice::right);
+    near.as_tape().shrink(record, shrunk, scratch);
+    CHECK(shrunk.operations() == parse("sqrt((x - 10)^2 + y^2 + z^2) - 20").operations());
+    CHECK(h.as_tape().choices() == 1);
+    // What fixes no sign stays undecided: sqrt(x - y + 5) may be undefined.
+    const expression open = parse("min(sqrt(x - y + 5) - 0.01, sqrt((x - 10)^2 + y^2) - 20)");
+    (void)open.as_tape()(iv(-3, 3), iv(-3, 3), iv(0), record);
+    CHECK(record.decided == 0);
+    // exp is positive, so log(exp(x) + y^2) is defined; log(x^2) is not at 0.
+    CHECK(shrink(parse("max(log(exp(x) + y^2), -100)"), iv(-1, 1), iv(-1, 1), iv(0)) ==
+          parse("log(exp(x) + y^2)").operations());
+    CHECK(shrink(parse("max(log(x^2), -1000)"), iv(-1, 1), iv(0), iv(0)) ==
+          parse("max(log(x^2), -1000)").operations());
+    // A divisor of fixed sign: 1 / (x^2 + 1) is defined everywhere.
+    CHECK(shrink(parse("min(1 / (x^2 + 1), 5)"), iv(-1, 1), iv(0), iv(0)) ==
+          parse("1 / (x^2 + 1)").operations());
+  }
   SECTION("nested: a min inside a decided max goes with it") {
     const expression h = parse("max(min(x, y) + 10, min(y, z))");
     CHECK(h.as_tape().choices() == 3);

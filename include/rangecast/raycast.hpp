@@ -128,8 +128,10 @@ struct render_options {
   bool beams = true;
   /// A surface with a tape (a parsed expression) runs it shrunk per region:
   /// each min and max decided there replaced by its winner (tape.hpp), per
-  /// leaf tile with beams and per piece of every ray's search. The same
-  /// roots; false runs the whole tape everywhere, for comparison.
+  /// chunk of the tile pass (which then cuts its depths in halves, each
+  /// running the tape shrunk to the chunk it came from: beam.hpp) and per
+  /// piece of every ray's search. The same roots; false runs the whole tape
+  /// everywhere, for comparison.
   bool shrink_tapes = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and

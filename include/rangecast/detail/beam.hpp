@@ -189,9 +189,8 @@ struct tile_cost {
 /// per tile level, the pieces ahead of the tile being cast and the tapes
 /// its splits shrank; reused for every tile.
 struct tile_tapes {
-  std::vector<std::vector<tile_piece>> stacks;
-
-  std::vector<std::vector<tape>> shrunk;
+  std::vector<std::vector<tile_piece>> stacks; ///< per level: the pieces ahead, front last
+  std::vector<std::vector<tape>> shrunk;       ///< per level: its splits' tapes, by depth
 };
 
 /// The tile pass of one top-level tile: B is the number type of the chunk
