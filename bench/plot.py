@@ -10,9 +10,10 @@ Needs matplotlib (Debian's python3-matplotlib; scripts/setup installs it).
 """
 
 import argparse
-import csv
 import math
 import sys
+
+import csv_rows  # bench/, beside this script
 
 import matplotlib
 
@@ -57,28 +58,7 @@ def fail(message):
 
 
 def read_rows(path):
-    try:
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            if reader.fieldnames is None:
-                fail(f"{path} is empty")
-            missing = [c for c in COLUMNS if c not in reader.fieldnames]
-            if missing:
-                fail(f"{path} is not bench/accuracy's CSV: no column {', '.join(missing)}")
-            rows = list(reader)
-    except OSError as e:
-        fail(f"cannot read {path}: {e.strerror}")
-    if not rows:
-        fail(f"{path} has no rows")
-    for line, row in enumerate(rows, start=2):
-        for column in NUMBERS:
-            try:
-                row[column] = float(row[column])
-            except (TypeError, ValueError):
-                fail(f"{path}:{line}: {column} is not a number: {row[column]!r}")
-            if not math.isfinite(row[column]):
-                fail(f"{path}:{line}: {column} is not finite")
-    return rows
+    return csv_rows.read_rows(path, "bench/accuracy's", COLUMNS, NUMBERS, fail)
 
 
 def ordered(values):

@@ -11,9 +11,9 @@ Needs matplotlib (Debian's python3-matplotlib; scripts/setup installs it).
 """
 
 import argparse
-import csv
-import math
 import sys
+
+import csv_rows  # bench/, beside this script
 
 import matplotlib
 
@@ -36,27 +36,9 @@ def fail(message):
 
 
 def read_rows(path):
-    try:
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            if reader.fieldnames is None:
-                fail(f"{path} is empty")
-            missing = [c for c in COLUMNS if c not in reader.fieldnames]
-            if missing:
-                fail(f"{path} is not bench/models' CSV: no column {', '.join(missing)}")
-            rows = list(reader)
-    except OSError as e:
-        fail(f"cannot read {path}: {e.strerror}")
-    if not rows:
-        fail(f"{path} has no rows")
+    rows = csv_rows.read_rows(path, "bench/models'", COLUMNS, ["ops", "median_ms"], fail,
+                              positive=True)
     for line, row in enumerate(rows, start=2):
-        for column in ("ops", "median_ms"):
-            try:
-                row[column] = float(row[column])
-            except (TypeError, ValueError):
-                fail(f"{path}:{line}: {column} is not a number: {row[column]!r}")
-            if not (math.isfinite(row[column]) and row[column] > 0):
-                fail(f"{path}:{line}: {column} is not a positive number")
         if row["renderer"] not in STYLES:
             fail(f"{path}:{line}: unknown renderer {row['renderer']!r}")
     return rows
