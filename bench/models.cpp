@@ -534,8 +534,8 @@ int run(int argc, char** argv) {
   for (const row& r : rows) {
     md << "| " << r.m->title << " | " << r.ops << " | " << ms_text(r.ours.median_ms) << " | "
        << ms_text(r.ours.min_ms) << " - " << ms_text(r.ours.max_ms) << " | "
-       << format("%.2f", r.evals_per_px) << " | " << format("%.0f", r.instructions_per_px)
-       << " | " << r.ours.hits << " |";
+       << format("%.2f", r.evals_per_px) << " | " << format("%.0f", r.instructions_per_px) << " | "
+       << r.ours.hits << " |";
     if (!peer.empty())
       md << ' ' << ms_text(r.jit->median_ms) << (r.jit->reps == 1 && reps > 1 ? " (1 render)" : "")
          << " | " << ms_text(r.vm->median_ms) << " | "

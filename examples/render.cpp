@@ -474,11 +474,12 @@ int run(int argc, char** argv) {
   // --box, --eye, --target and --fov go with --equation or --model: checked
   // after parsing, since CLI11's needs() takes one option, not either.
   std::vector<CLI::Option*> view_options;
-  view_options.push_back(app.add_option("--box", s.box,
-                 "The box for --equation: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1 "
-                 "(default below)"));
   view_options.push_back(
-      app.add_option("--eye", s.eye, "The camera's position for --equation: x,y,z (default below)"));
+      app.add_option("--box", s.box,
+                     "The box for --equation: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1 "
+                     "(default below)"));
+  view_options.push_back(app.add_option(
+      "--eye", s.eye, "The camera's position for --equation: x,y,z (default below)"));
   view_options.push_back(app.add_option(
       "--target", s.target,
       "The point the camera looks at for --equation: x,y,z (default: the box's centre)"));
@@ -574,7 +575,8 @@ int run(int argc, char** argv) {
   }
   const bool custom = equation_option->count() > 0 || model_option->count() > 0;
   for (const CLI::Option* o : view_options)
-    if (o->count() > 0 && !custom) throw usage_error(o->get_name() + " needs --equation or --model");
+    if (o->count() > 0 && !custom)
+      throw usage_error(o->get_name() + " needs --equation or --model");
   if (custom && s.output.empty()) s.output = "equation.png";
   if (s.heatmap_of == cost_measure::instructions && !custom)
     throw usage_error("--heatmap-of instructions needs --equation or --model: the Table 1 "

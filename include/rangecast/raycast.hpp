@@ -168,7 +168,7 @@ struct render_totals {
   /// Tape instructions run, every evaluation's (a surface with a tape, such
   /// as a parsed expression; 0 for any other).
   std::size_t instructions = 0;
-  double seconds = 0;                ///< wall time of the render
+  double seconds = 0; ///< wall time of the render
   /// Every inclusion evaluated: the rays' (F and G) and the tiles'.
   std::size_t inclusion_evaluations() const noexcept {
     return stats.inclusion_evaluations() + beam_evaluations;
@@ -608,8 +608,8 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
           double t0, t1;
           if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
           pixel_search<X, H> pixel(job.s, job.ro, job.out,
-                                   std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir,
-                                   0.0, 0.0, counter);
+                                   std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir, 0.0,
+                                   0.0, counter);
           pixel.search(surface, t0, t1);
           pixel.finish(stats[worker]);
         }
@@ -752,8 +752,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
                              shrink ? &tapes[worker] : nullptr);
-        leaf_caster<X, H> cast_leaf{job,           top, rays, searches[worker], stats[worker],
-                                    counter_of(surface)};
+        leaf_caster<X, H> cast_leaf{
+            job, top, rays, searches[worker], stats[worker], counter_of(surface)};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)

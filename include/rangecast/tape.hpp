@@ -320,8 +320,8 @@ struct tape_pieces {
   std::vector<tape> tapes;
   tape_record record;
   tape_scratch scratch;
-  bool shrink = true;            ///< false: the searches run the tape they are given
-  std::size_t instructions = 0;  ///< run by every evaluation through these pieces
+  bool shrink = true;           ///< false: the searches run the tape they are given
+  std::size_t instructions = 0; ///< run by every evaluation through these pieces
 };
 
 } // namespace detail

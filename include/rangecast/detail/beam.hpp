@@ -125,15 +125,15 @@ struct pixel_tile {
 
 /// One pixel's ray as the tile pass sees it.
 struct beam_ray {
-  glm::dvec3 dir{0.0};           ///< the unit direction, as the per-ray search uses it
-  double t0 = 0, t1 = -1;        ///< its search domain; t0 > t1: none (it misses the box)
-  interval<double> forward{1.0}; ///< dir . F, enclosed: depth s = t (dir . F)
-  double s0 = 0, s1 = -1;        ///< the depths of t0 and t1, rounded outward
-  double front = 0;              ///< every depth s below this is proven empty
-  double reach = 0;              ///< the end of the last chunk not proven empty
-  double shared = 0;             ///< tile evaluations shared out to this pixel
+  glm::dvec3 dir{0.0};            ///< the unit direction, as the per-ray search uses it
+  double t0 = 0, t1 = -1;         ///< its search domain; t0 > t1: none (it misses the box)
+  interval<double> forward{1.0};  ///< dir . F, enclosed: depth s = t (dir . F)
+  double s0 = 0, s1 = -1;         ///< the depths of t0 and t1, rounded outward
+  double front = 0;               ///< every depth s below this is proven empty
+  double reach = 0;               ///< the end of the last chunk not proven empty
+  double shared = 0;              ///< tile evaluations shared out to this pixel
   double shared_instructions = 0; ///< and the tape instructions they ran
-  std::uint8_t level = 0;        ///< 1 + the level of the tile whose front it got
+  std::uint8_t level = 0;         ///< 1 + the level of the tile whose front it got
   bool active() const noexcept { return t0 <= t1; }
   /// What is left of the ray for its own search once the tile pass is done:
   /// [from, to], looked at first up to first_end (the surface the tile could
@@ -331,8 +331,8 @@ private:
   /// Each pixel of t: its share of the tile's cost (among its `active`
   /// pixels), front, reach and level, and with `narrow`, its own part of
   /// the last chunk (narrow_pixel).
-  void hand_over(const pixel_tile& t, const tile_cost& cost, int active, double front,
-                 double reach, int level, bool narrow) {
+  void hand_over(const pixel_tile& t, const tile_cost& cost, int active, double front, double reach,
+                 int level, bool narrow) {
     const double share = double(cost.evaluations) / active,
                  instructions = double(cost.instructions) / active;
     for (int j = t.j0; j < t.j1; ++j)
