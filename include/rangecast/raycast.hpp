@@ -465,9 +465,10 @@ public:
   /// come front to back, every t between them proven to hold no root.
   bool search(const H& h, double lo, double hi) {
     if (!pending_) return false;
+    // What an earlier part searched is not searched again (t is finite:
+    // before the first part, searched_ = -inf excludes nothing).
     lo = std::max(lo, searched_);
-    if (!(lo <= hi) || (hi <= searched_ && started_)) return true;
-    started_ = true;
+    if (!(lo <= hi) || hi <= searched_) return true;
     searched_ = hi;
     const std::size_t run_before = counter_ ? *counter_ : 0;
     root_options left = ro_;
@@ -511,7 +512,7 @@ private:
   std::size_t instructions_ = 0;
   root_stats stats_{};
   double searched_ = -std::numeric_limits<double>::infinity();
-  bool pending_ = true, started_ = false;
+  bool pending_ = true;
 };
 
 /// The ray's search domain: its overlap with the box, or the paper's [0, T].
@@ -626,7 +627,7 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
   rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
   for (int j = t.j0; j < t.j1; ++j)
     for (int i = t.i0; i < t.i1; ++i) {
-      beam_ray& r = rays[std::size_t(j - t.j0) * std::size_t(t.width()) + std::size_t(i - t.i0)];
+      beam_ray& r = rays[t.index(i, j)];
       r.dir = job.plane.direction(us[i], vs[j]);
       if (!ray_domain_of(job.s, job.o, job.far, r.dir, r.t0, r.t1)) continue;
       // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
@@ -653,9 +654,7 @@ struct leaf_caster {
   root_stats& stats;
   const std::size_t* counter;
 
-  beam_ray& ray(int i, int j) const {
-    return rays[std::size_t(j - top.j0) * std::size_t(top.width()) + std::size_t(i - top.i0)];
-  }
+  beam_ray& ray(int i, int j) const { return rays[top.index(i, j)]; }
   /// Each active pixel of t searches from its front to its reach.
   bool first(const pixel_tile& t, const H& h) {
     searches.clear();
@@ -744,9 +743,6 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
         tile_rays_of(job, top, us.data(), vs.data(), rays);
-        const auto ray = [&](int i, int j) -> const beam_ray& {
-          return rays[std::size_t(j - j0) * std::size_t(top.width()) + std::size_t(i - i0)];
-        };
         const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, us.data(), vs.data(),
@@ -758,7 +754,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
             job.out.beam_level[std::size_t(j) * std::size_t(o.width) + std::size_t(i)] =
-                ray(i, j).level;
+                cast_leaf.ray(i, j).level;
       },
       o.progress);
   for (const std::size_t e : tile_evaluations)

@@ -121,6 +121,10 @@ struct pixel_tile {
   int i0, j0, i1, j1;
   int width() const noexcept { return i1 - i0; }
   int height() const noexcept { return j1 - j0; }
+  /// Where pixel (i, j) of the tile is in row-major order within it.
+  std::size_t index(int i, int j) const noexcept {
+    return std::size_t(j - j0) * std::size_t(width()) + std::size_t(i - i0);
+  }
 };
 
 /// One pixel's ray as the tile pass sees it.
@@ -288,9 +292,7 @@ private:
 
   static constexpr double inf = std::numeric_limits<double>::infinity();
 
-  beam_ray& ray(int i, int j) const {
-    return rays_[std::size_t(j - top_.j0) * std::size_t(top_.width()) + std::size_t(i - top_.i0)];
-  }
+  beam_ray& ray(int i, int j) const { return rays_[top_.index(i, j)]; }
 
   /// The depths the tile's rays search, [s_a, s_b]; false if none does.
   bool depth_range(const pixel_tile& t, double& s_a, double& s_b, int& active) const {
