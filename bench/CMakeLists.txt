@@ -32,6 +32,15 @@ target_link_libraries(rangecast_bench_speed PRIVATE
 target_compile_definitions(rangecast_bench_speed PRIVATE
   "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
 
+# bench/pixels: the pixel stage, the defaults against one double evaluation
+# per pixel, at image sides 256 to 2048, optionally beside Fidget.
+add_executable(rangecast_bench_pixels pixels.cpp)
+set_target_properties(rangecast_bench_pixels PROPERTIES OUTPUT_NAME pixels)
+target_link_libraries(rangecast_bench_pixels PRIVATE
+  rangecast_catalog rangecast_warnings CLI11::CLI11 Threads::Threads)
+target_compile_definitions(rangecast_bench_pixels PRIVATE
+  "RANGECAST_BUILD_FLAGS=\"${rangecast_build_flags}\"")
+
 # bench/models: models of min and max (unions of balls, Fidget's colonnade and
 # bear, two of ours) as .vm text, optionally beside Fidget on the same text.
 # It renders as rangecast-render --equation does: that camera and those ray
@@ -113,7 +122,7 @@ if(TARGET rangecast_tests)
   # Debian's python3 has matplotlib (scripts/setup); a pyenv python3 first on PATH may not.
   find_program(RANGECAST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   find_program(RANGECAST_PYTHON python3)
-  foreach(bench tables accuracy stability speed models)
+  foreach(bench tables accuracy stability speed models pixels)
     add_test(NAME bench_${bench} COMMAND ${CMAKE_COMMAND}
       -DBENCH=$<TARGET_FILE:rangecast_bench_${bench}> -DNAME=${bench}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke/${bench} -DPYTHON=${RANGECAST_PYTHON}

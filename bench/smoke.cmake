@@ -2,7 +2,7 @@
 # checks that the run succeeds and that its CSV is complete and finite: every
 # combination of the key columns present exactly once, each key with the
 # values expected of it, no empty, NaN or infinite field. No timing is asserted.
-#   cmake -DBENCH=<binary> -DNAME=tables|accuracy|stability|speed|models -DWORK=<dir>
+#   cmake -DBENCH=<binary> -DNAME=tables|accuracy|stability|speed|models|pixels -DWORK=<dir>
 #         -DPYTHON=<python3> -DSOURCE=<bench dir> -P smoke.cmake
 cmake_minimum_required(VERSION 3.20) # keeps empty list elements: an empty field is seen
 file(REMOVE_RECURSE ${WORK})
@@ -167,6 +167,15 @@ elseif(NAME STREQUAL "models")
   expect_refusal("no such file" --models bear --models-dir ${WORK}/nowhere)
   expect_refusal("no such file" --models balls-1 --peer ${WORK}/nowhere)
   expect_refusal("not executable" --models balls-1 --peer ${WORK}/models.md)
+elseif(NAME STREQUAL "pixels")
+  run(${BENCH} --smoke --markdown ${WORK}/pixels.md)
+  file(READ ${WORK}/pixels.md md)
+  foreach(needle "| Sphere | 16 |" "| Torus | 32 |" "| Mitchell | 32 |" "machine")
+    string(FIND "${md}" "${needle}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "pixels.md has no '${needle}'")
+    endif()
+  endforeach()
 else()
   message(FATAL_ERROR "smoke.cmake: unknown NAME '${NAME}'")
 endif()

@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -30,6 +29,7 @@
 #include "agreement.hpp"
 #include "machine.hpp"
 #include "measure.hpp"
+#include "peer.hpp"
 
 using namespace rangecast;
 
@@ -55,23 +55,6 @@ struct row {
   std::size_t contradicted = 0;     ///< a proven answer the other side does not give
   std::optional<double> peer_ms;    ///< Fidget, when run
 };
-
-/// One render of the peer, in a process of its own: its reported time.
-std::optional<double> run_peer(const std::string& peer, const std::string& surface, int size,
-                               unsigned threads) {
-  const std::string command = peer + " --surface " + surface + " --size " + std::to_string(size) +
-                              " --threads " + std::to_string(threads) + " --reps 1 --warmup 1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return std::nullopt;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe.get())) {
-    const std::string text(line);
-    const auto at = text.find(" median_ms ");
-    if (text.rfind("fidget", 0) == 0 && at != std::string::npos)
-      return std::stod(text.substr(at + 11));
-  }
-  return std::nullopt;
-}
 
 } // namespace
 
@@ -134,7 +117,7 @@ int main(int argc, char** argv) {
         r.contradicted = a.broken.size();
       }
       if (round >= 0 && !peer.empty())
-        if (const auto t = run_peer(peer, r.name, size, threads)) peer_times.push_back(*t);
+        if (const auto t = bench::run_peer(peer, r.name, size, threads)) peer_times.push_back(*t);
     }
     for (const auto& t : times)
       r.ms.push_back(median(t));

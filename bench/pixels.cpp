@@ -1,0 +1,147 @@
+// bench/pixels: what the pixel stage costs. For Sphere, Torus and Mitchell
+// at image sides 256 to 2048 (2 threads by default), interleaved round by
+// round: the defaults' render, and the floor a per-pixel renderer cannot go
+// under, one plain double evaluation of h per pixel with the ray set up
+// (direction, box overlap) and a depth written; their ratio, and how each
+// grows with the pixel count. With --peer, Fidget renders the same surface
+// at each side in the same rounds, as a process of its own.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <rangecast/raycast.hpp>
+#include <rangecast/surfaces.hpp>
+
+#include "catalog_render.hpp"
+#include "machine.hpp"
+#include "measure.hpp"
+#include "peer.hpp"
+
+using namespace rangecast;
+
+namespace {
+
+/// One double evaluation per pixel, at the middle of its ray's overlap
+/// with the box, on the renderer's threads: milliseconds.
+template <class H>
+double floor_ms(const H& h, const scene& s, int size, unsigned threads, std::vector<double>& out) {
+  const auto start = std::chrono::steady_clock::now();
+  out.assign(std::size_t(size) * std::size_t(size), 0.0);
+  const image_plane plane(s.view, size, size);
+  detail::parallel_for(std::size_t(size), threads, [&](std::size_t row, unsigned) {
+    const int j = int(row);
+    for (int i = 0; i < size; ++i) {
+      const glm::dvec3 dir = plane.direction(i, j);
+      const auto span = clip(s.bounds, s.view.eye, dir);
+      if (!span) continue;
+      const double t = 0.5 * (span->first + span->second);
+      const glm::dvec3 p = s.view.eye + t * dir;
+      out[row * std::size_t(size) + std::size_t(i)] = h(p.x, p.y, p.z);
+    }
+  });
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+struct cell {
+  std::string surface, title;
+  int size;
+  double defaults_ms, floor_ms;
+  std::optional<double> peer_ms;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Times the pixel stage: the defaults against one double evaluation per pixel, "
+               "on Sphere, Torus and Mitchell at growing image sizes; optionally beside Fidget.",
+               "pixels"};
+  std::vector<int> sizes{256, 512, 1024, 2048};
+  int reps = 5;
+  unsigned threads = 2;
+  std::string peer, markdown_path;
+  bool smoke = false;
+  app.add_option("--sizes", sizes, "Image sides in pixels")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  app.add_option("--reps", reps, "Timed rounds after one warm-up; medians are kept")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("-j,--threads", threads, "Render threads")
+      ->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
+  app.add_option("--peer", peer, "Fidget's peer binary (bench/peers/fidget), run once per round");
+  app.add_option("--markdown", markdown_path, "Also write the table as markdown");
+  app.add_flag("--smoke", smoke, "A tiny run for the tests: 16 and 32 pixels, one round");
+  CLI11_PARSE(app, argc, argv);
+  if (smoke) sizes = {16, 32}, reps = 1;
+
+  bench::print_machine(threads);
+  std::vector<cell> cells;
+  const auto measure = [&](auto surface) {
+    const scene view = surface.view();
+    for (const int size : sizes) {
+      std::cerr << "pixels: " << surface.title << ' ' << size << "...\n";
+      std::vector<double> rendered, floors, peers, depths;
+      render_options o;
+      o.width = o.height = size;
+      o.threads = threads;
+      for (int round = -1; round < reps; ++round) { // round -1: the warm-up
+        const frame f = examples::render_catalog(surface.name, o);
+        const double floor = floor_ms(surface, view, size, threads, depths);
+        if (round < 0) continue;
+        rendered.push_back(f.totals.seconds * 1e3);
+        floors.push_back(floor);
+        if (!peer.empty())
+          if (const auto t = bench::run_peer(peer, std::string(surface.name), size, threads))
+            peers.push_back(*t);
+      }
+      cells.push_back({std::string(surface.name), std::string(surface.title), size,
+                       bench::median(rendered), bench::median(floors),
+                       peers.empty() ? std::nullopt : std::optional(bench::median(peers))});
+    }
+  };
+  measure(surfaces::sphere{});
+  measure(surfaces::torus{});
+  measure(surfaces::mitchell{});
+
+  using bench::format;
+  std::ostringstream md;
+  md << "`bench/pixels`: " << threads << " threads, medians of " << reps
+     << " rounds after one warm-up, interleaved; the floor is one double evaluation of h per "
+        "pixel with its ray set up.\n\n| surface | side | defaults ms | floor ms | defaults / "
+        "floor | time / time at " << sizes.front() << " |"
+     << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |") << "\n|---|---:|---:|---:|---:|---:|"
+     << (peer.empty() ? "" : "---:|---:|") << '\n';
+  double first = 0;
+  for (const cell& c : cells) {
+    if (c.size == sizes.front()) first = c.defaults_ms;
+    md << "| " << c.title << " | " << c.size << " | "
+       << format(c.defaults_ms >= 100 ? "%.0f" : "%.2f", c.defaults_ms) << " | "
+       << format(c.floor_ms >= 100 ? "%.0f" : "%.2f", c.floor_ms) << " | "
+       << format("%.1fx", c.defaults_ms / c.floor_ms) << " | "
+       << format("%.1fx", c.defaults_ms / first) << " |";
+    if (!peer.empty())
+      md << ' ' << (c.peer_ms ? format("%.1f", *c.peer_ms) : std::string("—")) << " | "
+         << (c.peer_ms ? format("%.2f", *c.peer_ms / c.defaults_ms) : std::string("—")) << " |";
+    md << '\n';
+  }
+  md << "\nmachine: " << bench::cpu_model() << "; compiler: " << bench::compiler()
+     << "; flags: " << RANGECAST_BUILD_FLAGS << '\n';
+  std::cout << '\n' << md.str();
+  if (!markdown_path.empty()) {
+    std::ofstream out(markdown_path);
+    out << md.str();
+    if (!out) {
+      std::cerr << "pixels: cannot write '" << markdown_path << "'\n";
+      return 1;
+    }
+  }
+}
