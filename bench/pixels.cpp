@@ -1,12 +1,14 @@
 // bench/pixels: what the pixel stage costs. For Sphere, Torus and Mitchell
 // at image sides 256 to 2048 (2 threads by default), interleaved round by
-// round: the defaults' render, and the floor a per-pixel renderer cannot go
+// round: the defaults' render, the same with one pixel at a time (packets
+// off: the frame is the same, bit for bit), and the floor a per-pixel renderer cannot go
 // under, one plain double evaluation of h per pixel with the ray set up
 // (direction, box overlap) and a depth written; their ratio, and how each
 // grows with the pixel count. With --peer, Fidget renders the same surface
 // at each side in the same rounds, as a process of its own.
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -53,9 +55,19 @@ double floor_ms(const H& h, const scene& s, int size, unsigned threads, std::vec
 struct cell {
   std::string surface, title;
   int size;
-  double defaults_ms, floor_ms;
+  double defaults_ms, scalar_ms, floor_ms;
   std::optional<double> peer_ms;
+  std::size_t differing; ///< pixels whose depth, colour or status the packets changed
 };
+
+/// Pixels where two frames differ in depth, colour, status or cost.
+std::size_t differing_pixels(const frame& a, const frame& b) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < a.depth.size(); ++k)
+    n += std::memcmp(&a.depth[k], &b.depth[k], sizeof(double)) != 0 || a.color[k] != b.color[k] ||
+         a.status[k] != b.status[k] || a.cost[k] != b.cost[k];
+  return n;
+}
 
 } // namespace
 
@@ -89,23 +101,32 @@ int main(int argc, char** argv) {
     const scene view = surface.view();
     for (const int size : sizes) {
       std::cerr << "pixels: " << surface.title << ' ' << size << "...\n";
-      std::vector<double> rendered, floors, peers, depths;
+      std::vector<double> rendered, scalar, floors, peers, depths;
+      std::size_t differing = 0;
       render_options o;
       o.width = o.height = size;
       o.threads = threads;
+      render_options one_at_a_time = o;
+      one_at_a_time.packets = false;
       for (int round = -1; round < reps; ++round) { // round -1: the warm-up
         const frame f = examples::render_catalog(surface.name, o);
+        const frame g = examples::render_catalog(surface.name, one_at_a_time);
         const double floor = floor_ms(surface, view, size, threads, depths);
-        if (round < 0) continue;
+        if (round < 0) {
+          differing = differing_pixels(f, g);
+          continue;
+        }
         rendered.push_back(f.totals.seconds * 1e3);
+        scalar.push_back(g.totals.seconds * 1e3);
         floors.push_back(floor);
         if (!peer.empty())
           if (const auto t = bench::run_peer(peer, std::string(surface.name), size, threads))
             peers.push_back(*t);
       }
       cells.push_back({std::string(surface.name), std::string(surface.title), size,
-                       bench::median(rendered), bench::median(floors),
-                       peers.empty() ? std::nullopt : std::optional(bench::median(peers))});
+                       bench::median(rendered), bench::median(scalar), bench::median(floors),
+                       peers.empty() ? std::nullopt : std::optional(bench::median(peers)),
+                       differing});
     }
   };
   measure(surfaces::sphere{});
@@ -116,22 +137,27 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "`bench/pixels`: " << threads << " threads, medians of " << reps
      << " rounds after one warm-up, interleaved; the floor is one double evaluation of h per "
-        "pixel with its ray set up.\n\n| surface | side | defaults ms | floor ms | defaults / "
-        "floor | time / time at " << sizes.front() << " |"
-     << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |") << "\n|---|---:|---:|---:|---:|---:|"
+        "pixel with its ray set up; one pixel at a time: the defaults without packets (the same "
+        "frame).\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up | "
+        "floor ms | defaults / floor | time / time at "
+     << sizes.front() << " |"
+     << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
+     << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|"
      << (peer.empty() ? "" : "---:|---:|") << '\n';
   double first = 0;
   for (const cell& c : cells) {
     if (c.size == sizes.front()) first = c.defaults_ms;
     md << "| " << c.title << " | " << c.size << " | "
        << format(c.defaults_ms >= 100 ? "%.0f" : "%.2f", c.defaults_ms) << " | "
+       << format(c.scalar_ms >= 100 ? "%.0f" : "%.2f", c.scalar_ms) << " | "
+       << format("%.2fx", c.scalar_ms / c.defaults_ms) << " | "
        << format(c.floor_ms >= 100 ? "%.0f" : "%.2f", c.floor_ms) << " | "
        << format("%.1fx", c.defaults_ms / c.floor_ms) << " | "
        << format("%.1fx", c.defaults_ms / first) << " |";
     if (!peer.empty())
       md << ' ' << (c.peer_ms ? format("%.1f", *c.peer_ms) : std::string("—")) << " | "
          << (c.peer_ms ? format("%.2f", *c.peer_ms / c.defaults_ms) : std::string("—")) << " |";
-    md << '\n';
+    md << ' ' << c.differing << " |\n";
   }
   md << "\nmachine: " << bench::cpu_model() << "; compiler: " << bench::compiler()
      << "; flags: " << RANGECAST_BUILD_FLAGS << '\n';
@@ -144,4 +170,11 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  // Packets that change a frame break their promise: fail loudly.
+  for (const cell& c : cells)
+    if (c.differing) {
+      std::cerr << "pixels: " << c.title << " at " << c.size << ": " << c.differing
+                << " pixels differ between packets and one pixel at a time\n";
+      return 3;
+    }
 }

@@ -449,7 +449,7 @@ int run(int argc, char** argv) {
       "rays, then each pixel's search starts where its tile stopped), pure\n"
       "bisection with the parallelogram narrowing, verification and outward\n"
       "rounding on.");
-  bool list = false, no_narrowing = false, no_beams = false, no_shrink = false;
+  bool list = false, no_narrowing = false, no_beams = false, no_shrink = false, no_packets = false;
   std::string arith = to_string(s.render.arith), method = "pure", rounding = "outward",
               domain = "box";
   double tolerance = s.render.tolerance;
@@ -501,6 +501,9 @@ int run(int argc, char** argv) {
   app.add_flag("--no-shrink", no_shrink,
                "Equations and models: run the whole tape everywhere, not the tape shrunk to "
                "each tile and piece of a search (the same roots; for comparison)");
+  app.add_flag("--no-packets", no_packets,
+               "One pixel at a time: no rays of a tile row or normals of a tape's hits computed "
+               "together (the same image, bit for bit; for comparison)");
   app.add_option("--size", s.size, "Image size: N or WxH")->capture_default_str();
   app.add_option("-t,--tolerance", tolerance,
                  "Root tolerance, relative to the surface's box diagonal")
@@ -562,6 +565,7 @@ int run(int argc, char** argv) {
   s.render.narrowing = !no_narrowing;
   s.render.beams = !no_beams;
   s.render.shrink_tapes = !no_shrink;
+  s.render.packets = !no_packets;
   std::tie(s.render.width, s.render.height) = parse_size(s.size);
   if (!(tolerance > 0 && tolerance < 1))
     throw usage_error("--tolerance must be in (0, 1), relative to the box diagonal, got " +

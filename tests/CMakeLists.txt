@@ -49,6 +49,7 @@ set(rangecast_test_files
   raycast_beam_random_test   4
   raycast_beam_views_test    3
   raycast_shrink_test        4
+  raycast_packets_test       6
   stability_rays_test        1
   stability_domain_test      1
   stability_degenerate_test  1
@@ -68,7 +69,8 @@ set(rangecast_number_tests rounding_test interval_known_test interval_edge_test 
   interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test
   roots_narrow_test)
-set(rangecast_render_tests raycast_catalog_test raycast_beam_test expression_render_test)
+set(rangecast_render_tests raycast_catalog_test raycast_beam_test expression_render_test
+  raycast_packets_test)
 
 set(rangecast_test_sources)
 set(rangecast_test_names)

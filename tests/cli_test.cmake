@@ -366,6 +366,17 @@ if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/whole.png" OR NOT whole_hits STREQUAL s
 else()
   message(STATUS "ok   --no-shrink: the same ${whole_hits}")
 endif()
+# One pixel at a time: the same image, byte for byte.
+execute_process(COMMAND "${RENDER}" --equation "@${CMAKE_CURRENT_LIST_DIR}/../models/colonnade.vm"
+  --box -1,1 --size 16 --no-packets -o scalar.png
+  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/c.png" "${WORK}/scalar.png"
+  RESULT_VARIABLE differ)
+if(NOT rc EQUAL 0 OR NOT differ EQUAL 0)
+  fail("--no-packets run: exit ${rc}, images differ: ${differ}, stderr [${err}]")
+else()
+  message(STATUS "ok   --no-packets: the same image")
+endif()
 set(models "${WORK}-models")
 file(MAKE_DIRECTORY "${models}")
 file(WRITE "${models}/drilled.txt" "# a sphere drilled along its axes\nball = x^2 + y^2 + z^2 - 1\n"

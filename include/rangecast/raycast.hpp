@@ -23,11 +23,13 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <new>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -42,6 +44,7 @@
 #include "detail/parallel.hpp"
 #include "dual.hpp"
 #include "interval.hpp"
+#include "packet.hpp"
 #include "reduced_affine.hpp"
 #include "roots.hpp"
 #include "scene.hpp"
@@ -133,6 +136,11 @@ struct render_options {
   /// piece of every ray's search. The same roots; false runs the whole tape
   /// everywhere, for comparison.
   bool shrink_tapes = true;
+  /// Packets: the pixel stage computes several pixels per step where their
+  /// work is alike (the rays of a tile row, the normals of a tape's hits),
+  /// the same frame bit for bit; false does one pixel at a time, the
+  /// reference the tests compare against.
+  bool packets = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
   /// then: rows or tiles, 64-bit (a large image has more than 2^31 tiles).
@@ -305,25 +313,31 @@ concept implicit_surface =
     std::invocable<const H&, double, double, double> &&
     std::invocable<const H&, const gradient_t&, const gradient_t&, const gradient_t&>;
 
-/// The unit normal of h at p, from the gradient by dual numbers (three
-/// partials, one evaluation); nullopt where the gradient vanishes or is not
-/// finite (singular points, Steiner's axes). Out of line: one copy per
-/// surface, whichever number types render it.
-template <class H>
-RANGECAST_NOINLINE std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
-  const gradient_t f =
-      h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2));
+/// The unit normal from h's value and gradient at a point (f, by dual
+/// numbers); nullopt where the gradient vanishes or is not finite.
+inline std::optional<glm::dvec3> unit_normal(const gradient_t& f) noexcept {
   const glm::dvec3 g(f.partial(0), f.partial(1), f.partial(2));
   const double length = glm::length(g);
   if (!(length > 0 && length < std::numeric_limits<double>::infinity())) return std::nullopt;
   return g / length;
 }
 
-/// Two-sided Blinn-Phong: the normal is turned towards the viewer, so inner
-/// sides (seen through a cut box) are lit as well.
-inline glm::dvec3 shade(const scene& s, glm::dvec3 normal, const glm::dvec3& dir) noexcept {
+/// The unit normal of h at p, from the gradient by dual numbers (three
+/// partials, one evaluation); nullopt where the gradient vanishes or is not
+/// finite (singular points, Steiner's axes). Out of line: one copy per
+/// surface, whichever number types render it.
+template <class H>
+RANGECAST_NOINLINE std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
+  return unit_normal(
+      h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2)));
+}
+
+/// Two-sided Blinn-Phong towards `to_light`, a unit vector: the normal is
+/// turned towards the viewer, so inner sides (seen through a cut box) are
+/// lit as well.
+inline glm::dvec3 shade(const scene& s, const glm::dvec3& to_light, glm::dvec3 normal,
+                        const glm::dvec3& dir) noexcept {
   if (glm::dot(normal, dir) > 0) normal = -normal;
-  const glm::dvec3 to_light = glm::normalize(s.sun.direction);
   const glm::dvec3 halfway = glm::normalize(to_light - dir);
   const double diffuse = std::max(0.0, glm::dot(normal, to_light));
   // x^48 by five squarings of x^3: a libm pow would cost as much as a root search step.
@@ -332,6 +346,11 @@ inline glm::dvec3 shade(const scene& s, glm::dvec3 normal, const glm::dvec3& dir
   for (int k = 0; k < 4; ++k)
     specular *= specular;
   return glm::clamp(s.color * (0.18 + 0.82 * diffuse) + glm::dvec3(0.35 * specular), 0.0, 1.0);
+}
+
+/// The same, lit by s's sun.
+inline glm::dvec3 shade(const scene& s, const glm::dvec3& normal, const glm::dvec3& dir) noexcept {
+  return shade(s, glm::normalize(s.sun.direction), normal, dir);
 }
 
 /// The first hit of one ray: f(t) = h(origin + t dir) on [t0, t1].
@@ -443,6 +462,19 @@ inline void sum_up(frame& out, const std::vector<root_stats>& stats) {
 
 namespace detail {
 
+/// What the casting steps below share: the scene, the options, the frame
+/// being filled, the search's settings, the image plane and the unit
+/// vector towards the light.
+struct frame_job {
+  const scene& s;
+  const render_options& o;
+  frame& out;
+  root_options ro;
+  double far;
+  image_plane plane;
+  glm::dvec3 to_light = glm::normalize(s.sun.direction);
+};
+
 /// Both passes' last step for one pixel: its own search, part of its ray
 /// by part, front to back, then depth, status, normal and colour. A short
 /// first part lets narrowing converge at once where the tile pass left the
@@ -453,12 +485,13 @@ class pixel_search {
 public:
   /// `shared`: what the tile pass spent on the pixel, in inclusions and
   /// instructions (0 without beams); `counter`: the instructions its thread
-  /// has run (tape_pieces), or null.
-  pixel_search(const scene& s, const root_options& ro, frame& out, std::size_t k,
-               const glm::dvec3& dir, double shared, double shared_instructions,
-               const std::size_t* counter) noexcept
-      : s_(s), ro_(ro), out_(out), k_(k), dir_(dir), shared_(shared),
-        shared_instructions_(shared_instructions), counter_(counter) {}
+  /// has run (tape_pieces), or null. With `defer_shading`, a hit's normal
+  /// and colour wait for shade() (normals in packets: normal_packets).
+  pixel_search(const frame_job& job, std::size_t k, const glm::dvec3& dir, double shared,
+               double shared_instructions, const std::size_t* counter,
+               bool defer_shading = false) noexcept
+      : job_(job), k_(k), dir_(dir), shared_(shared), shared_instructions_(shared_instructions),
+        counter_(counter), defer_shading_(defer_shading) {}
 
   /// Searches [lo, hi] with h, if the parts before held no root: false
   /// once one has (the pixel is drawn, with h's normal). The parts must
@@ -471,22 +504,34 @@ public:
     if (!(lo <= hi) || hi <= searched_) return true;
     searched_ = hi;
     const std::size_t run_before = counter_ ? *counter_ : 0;
-    root_options left = ro_;
+    root_options left = job_.ro;
     left.max_evaluations -= std::min(left.max_evaluations, stats_.inclusion_evaluations());
-    auto result = cast_ray<X>(h, s_.view.eye, dir_, lo, hi, left);
+    auto result = cast_ray<X>(h, job_.s.view.eye, dir_, lo, hi, left);
     stats_ += result.stats;
     if (result.root) {
       pending_ = false;
       const double t = result.root->t;
-      out_.status[k_] = pixel_status(1 + int(result.root->status));
-      out_.depth[k_] = t;
-      const glm::dvec3 p = s_.view.eye + t * dir_;
-      const auto normal = surface_normal(h, p);
-      out_.singular[k_] = !normal;
-      out_.color[k_] = glm::vec3(shade(s_, normal.value_or(-dir_), dir_));
+      job_.out.status[k_] = pixel_status(1 + int(result.root->status));
+      job_.out.depth[k_] = t;
+      hit_ = job_.s.view.eye + t * dir_;
+      if (defer_shading_)
+        unshaded_ = true;
+      else
+        shade(surface_normal(h, hit_));
     }
     if (counter_) instructions_ += *counter_ - run_before;
     return pending_;
+  }
+  /// The hit waits for its normal (defer_shading).
+  bool unshaded() const noexcept { return unshaded_; }
+  const glm::dvec3& hit() const noexcept { return hit_; }
+  /// Draws the hit with this normal, which cost `instructions`.
+  void shade(const std::optional<glm::dvec3>& normal, std::size_t instructions = 0) {
+    unshaded_ = false;
+    instructions_ += instructions;
+    job_.out.singular[k_] = !normal;
+    job_.out.color[k_] =
+        glm::vec3(rangecast::shade(job_.s, job_.to_light, normal.value_or(-dir_), dir_));
   }
   void share(double cost, double instructions) noexcept {
     shared_ += cost;
@@ -497,23 +542,55 @@ public:
   /// The pixel's cost, and its evaluations added to `stats`.
   void finish(root_stats& stats) const {
     stats += stats_;
-    out_.cost[k_] = float(shared_ + double(stats_.inclusion_evaluations()));
-    out_.instructions[k_] = float(shared_instructions_ + double(instructions_));
+    job_.out.cost[k_] = float(shared_ + double(stats_.inclusion_evaluations()));
+    job_.out.instructions[k_] = float(shared_instructions_ + double(instructions_));
   }
 
 private:
-  const scene& s_;
-  const root_options& ro_;
-  frame& out_;
+  const frame_job& job_;
   std::size_t k_;
-  glm::dvec3 dir_;
+  glm::dvec3 dir_, hit_{0.0};
   double shared_, shared_instructions_;
   const std::size_t* counter_;
   std::size_t instructions_ = 0;
   root_stats stats_{};
   double searched_ = -std::numeric_limits<double>::infinity();
-  bool pending_ = true;
+  bool pending_ = true, defer_shading_, unshaded_ = false;
 };
+
+/// The normals of the hits `searches` found but have not shaded, computed
+/// lanes at a time: the tape h runs each instruction once for a packet of
+/// hit points in dual numbers, each lane the bits of surface_normal's own
+/// evaluation (packet.hpp). Each pixel's instructions, and h's count, as
+/// one evaluation per hit.
+template <class Search>
+void normal_packets(const tape_ref& h, std::span<Search> searches) {
+  constexpr std::size_t lanes = 8;
+  using P = packet<gradient_t, lanes>;
+  std::array<Search*, lanes> batch{};
+  std::size_t n = 0;
+  const auto flush = [&] {
+    P x, y, z;
+    for (std::size_t k = 0; k < lanes; ++k) {
+      const glm::dvec3& p = batch[k < n ? k : 0]->hit(); // spare lanes repeat the first
+      x[k] = gradient_t::variable(p.x, 0);
+      y[k] = gradient_t::variable(p.y, 1);
+      z[k] = gradient_t::variable(p.z, 2);
+    }
+    const P f = (*h.code)(x, y, z);
+    const std::size_t cost = h.code->operations();
+    if (h.pieces) h.pieces->instructions += cost * n;
+    for (std::size_t k = 0; k < n; ++k)
+      batch[k]->shade(unit_normal(f[k]), cost);
+    n = 0;
+  };
+  for (Search& p : searches)
+    if (p.unshaded()) {
+      batch[n++] = &p;
+      if (n == lanes) flush();
+    }
+  if (n) flush();
+}
 
 /// The ray's search domain: its overlap with the box, or the paper's [0, T].
 /// False, and t0 and t1 untouched, when there is none.
@@ -552,16 +629,6 @@ inline bool beams_serve(const image_plane& plane) noexcept {
   return u <= beam_max_plane_coordinate && v <= beam_max_plane_coordinate;
 }
 
-/// What the casting steps below share: the scene, the options, the frame
-/// being filled, the search's settings and the image plane.
-struct frame_job {
-  const scene& s;
-  const render_options& o;
-  frame& out;
-  root_options ro;
-  double far;
-  image_plane plane;
-};
 
 /// h, and for a tape h with `pieces` for its root searches to shrink it in.
 template <class H>
@@ -608,9 +675,8 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
           const glm::dvec3 dir = job.plane.direction(i, j);
           double t0, t1;
           if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
-          pixel_search<X, H> pixel(job.s, job.ro, job.out,
-                                   std::size_t(j) * std::size_t(o.width) + std::size_t(i), dir, 0.0,
-                                   0.0, counter);
+          pixel_search<X, H> pixel(job, std::size_t(j) * std::size_t(o.width) + std::size_t(i),
+                                   dir, 0.0, 0.0, counter);
           pixel.search(surface, t0, t1);
           pixel.finish(stats[worker]);
         }
@@ -620,8 +686,23 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
     job.out.totals.instructions += p.instructions;
 }
 
+/// The depths along F of ray r's search domain, and dir . F enclosed.
+inline void set_depths(const image_plane& plane, beam_ray& r) {
+  // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
+  const glm::dvec3 p = r.dir * plane.forward;
+  const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
+                                        (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+  r.forward = interval<double>(q - e, q + e);
+  // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above
+  // its enclosure's width wherever beams serve (beams_serve): one
+  // product per end.
+  r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
+  r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
+}
+
 /// The rays of the pixels of tile t, for the tile pass: directions, search
-/// domains, and their depths along F.
+/// domains, and their depths along F; one ray at a time, the reference
+/// tile_rays_in_lanes must equal.
 inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
                          const double* vs, std::vector<beam_ray>& rays) {
   rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
@@ -629,17 +710,60 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
     for (int i = t.i0; i < t.i1; ++i) {
       beam_ray& r = rays[t.index(i, j)];
       r.dir = job.plane.direction(us[i], vs[j]);
-      if (!ray_domain_of(job.s, job.o, job.far, r.dir, r.t0, r.t1)) continue;
-      // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
-      const glm::dvec3 p = r.dir * job.plane.forward;
-      const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
-                                            (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
-      r.forward = interval<double>(q - e, q + e);
-      // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above
-      // its enclosure's width wherever beams serve (beams_serve): one
-      // product per end.
-      r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
-      r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
+      if (ray_domain_of(job.s, job.o, job.far, r.dir, r.t0, r.t1)) set_depths(job.plane, r);
+    }
+}
+
+/// The same rays, bit for bit, computed a row of up to ray_lanes pixels at
+/// a time, each step over all of them: image_plane::direction and clip()
+/// spelled out per axis in the same operations, in loops without a chain
+/// from one pixel to the next, so that the divisions and square roots of
+/// the row overlap (and -O3 makes the divisions SIMD), where one ray at a
+/// time waits for each in turn.
+inline void tile_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
+                               const double* vs, std::vector<beam_ray>& rays) {
+  constexpr int ray_lanes = 16;
+  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  const image_plane& plane = job.plane;
+  const bool in_box = job.o.domain == ray_domain::box;
+  const box& b = job.s.bounds;
+  const glm::dvec3& eye = job.s.view.eye;
+  double w[3][ray_lanes], enter[ray_lanes], exit[ray_lanes];
+  for (int j = t.j0; j < t.j1; ++j)
+    for (int i0 = t.i0; i0 < t.i1; i0 += ray_lanes) {
+      const int n = std::min(ray_lanes, t.i1 - i0);
+      const double v = vs[j];
+      for (int axis = 0; axis < 3; ++axis)
+        for (int k = 0; k < n; ++k)
+          w[axis][k] = (plane.forward[axis] + us[i0 + k] * plane.right[axis]) + v * plane.up[axis];
+      double scale[ray_lanes];
+      for (int k = 0; k < n; ++k)
+        scale[k] = 1.0 / std::sqrt((w[0][k] * w[0][k] + w[1][k] * w[1][k]) + w[2][k] * w[2][k]);
+      for (int axis = 0; axis < 3; ++axis)
+        for (int k = 0; k < n; ++k)
+          w[axis][k] *= scale[k]; // now the direction
+      for (int k = 0; k < n; ++k) {
+        enter[k] = 0.0;
+        exit[k] = in_box ? std::numeric_limits<double>::infinity() : job.far;
+      }
+      if (in_box)
+        for (int axis = 0; axis < 3; ++axis)
+          for (int k = 0; k < n; ++k) {
+            // clip()'s slab step; std::max(a, b) is a < b ? b : a, so a NaN slab end leaves it.
+            const double inv = 1.0 / w[axis][k];
+            const double a = (b.lo[axis] - eye[axis]) * inv, c = (b.hi[axis] - eye[axis]) * inv;
+            const double first = a > c ? c : a, last = a > c ? a : c;
+            enter[k] = enter[k] < first ? first : enter[k];
+            exit[k] = last < exit[k] ? last : exit[k];
+          }
+      for (int k = 0; k < n; ++k) {
+        beam_ray& r = rays[t.index(i0 + k, j)];
+        r.dir = glm::dvec3(w[0][k], w[1][k], w[2][k]);
+        if (!(enter[k] <= exit[k])) continue;
+        r.t0 = enter[k];
+        r.t1 = exit[k];
+        set_depths(plane, r);
+      }
     }
 }
 
@@ -653,8 +777,16 @@ struct leaf_caster {
   std::vector<pixel_search<X, H>>& searches; // the tile's, row-major
   root_stats& stats;
   const std::size_t* counter;
+  /// A tape's normals in packets (options.packets; false for any other H,
+  /// whose dual evaluation costs no dispatch: each search shades its hit).
+  bool normals_in_packets = false;
 
   beam_ray& ray(int i, int j) const { return rays[top.index(i, j)]; }
+  /// The hits found since the last call drawn, their normals in packets.
+  void shade_hits(const H& h) {
+    if constexpr (std::same_as<H, tape_ref>)
+      if (normals_in_packets) normal_packets(h, std::span(searches));
+  }
   /// Each active pixel of t searches from its front to its reach.
   bool first(const pixel_tile& t, const H& h) {
     searches.clear();
@@ -663,15 +795,15 @@ struct leaf_caster {
       for (int i = t.i0; i < t.i1; ++i) {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
-        searches.emplace_back(job.s, job.ro, job.out,
-                              std::size_t(j) * std::size_t(job.o.width) + std::size_t(i), r.dir,
-                              r.shared, r.shared_instructions, counter);
+        searches.emplace_back(job, std::size_t(j) * std::size_t(job.o.width) + std::size_t(i),
+                              r.dir, r.shared, r.shared_instructions, counter, normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
         else
           pending = searches.back().search(h, rest.from, rest.first_end) || pending;
       }
+    shade_hits(h);
     return pending;
   }
   /// The pixels without a root search the depths [lo, hi], cut to their rays.
@@ -690,6 +822,7 @@ struct leaf_caster {
                      to = std::isinf(hi) ? hi : (interval<double>(hi) / r.forward).upper();
         left = p.search(h, from, std::min(to, r.t1)) || left;
       }
+    shade_hits(h);
     return left;
   }
   void finish(const pixel_tile&, const tile_cost& cost) {
@@ -742,14 +875,18 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         const pixel_tile top{i0, j0, std::min(i0 + settings.top, o.width),
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
-        tile_rays_of(job, top, us.data(), vs.data(), rays);
+        if (o.packets)
+          tile_rays_in_lanes(job, top, us.data(), vs.data(), rays);
+        else
+          tile_rays_of(job, top, us.data(), vs.data(), rays);
         const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
                              shrink ? &tapes[worker] : nullptr);
-        leaf_caster<X, H> cast_leaf{
-            job, top, rays, searches[worker], stats[worker], counter_of(surface)};
+        leaf_caster<X, H> cast_leaf{job,           top, rays, searches[worker], stats[worker],
+                                    counter_of(surface),
+                                    o.packets && std::same_as<H, tape_ref>};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
@@ -769,8 +906,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   check(s);
   const auto start = std::chrono::steady_clock::now();
   frame out = blank_frame(s, o.width, o.height);
-  frame_job job{
-      s, o, out, search_options(s, o), far_plane(s), image_plane(s.view, o.width, o.height)};
+  frame_job job{s, o, out, search_options(s, o), far_plane(s),
+                image_plane(s.view, o.width, o.height)};
   std::vector<root_stats> stats;
   // A surface with a tape is cast through a reference to it, so that its
   // tape shrunk per tile is the same type: one ray caster either way.

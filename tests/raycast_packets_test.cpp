@@ -1,0 +1,109 @@
+// Tests for the packets of raycast.hpp (render_options::packets): the pixel
+// stage computing several pixels per step (a tile row's rays, a tape's
+// normals) renders the frame of one pixel at a time, bit for bit, in every
+// plane and total: on every Table 1 surface, compiled (the renderer's own
+// ray casters, rangecast_catalog) and parsed, in IA, AA and reduced AA, in
+// both ray domains; on random quadrics, quartics and CSG models (their
+// tapes shrinking or not); at image sizes that leave partial tiles and
+// partial packets. One pixel at a time is the reference.
+#include "catch.hpp"
+
+#include "catalog_render.hpp"
+#include "csg_support.hpp"
+#include "raycast_support.hpp"
+
+#include <rangecast/expression.hpp>
+
+#include <string>
+
+namespace {
+
+/// Every plane and total of a and b, byte for byte (the times aside).
+void check_same_frame(const frame& a, const frame& b) {
+  CHECK(same_bytes(a.depth, b.depth));
+  CHECK(same_bytes(a.color, b.color));
+  CHECK(same_bytes(a.status, b.status));
+  CHECK(same_bytes(a.cost, b.cost));
+  CHECK(same_bytes(a.instructions, b.instructions));
+  CHECK(same_bytes(a.singular, b.singular));
+  CHECK(same_bytes(a.beam_level, b.beam_level));
+  CHECK(same_stats(a.totals.stats, b.totals.stats));
+  CHECK(a.totals.hits == b.totals.hits);
+  CHECK(a.totals.singular_normals == b.totals.singular_normals);
+  CHECK(a.totals.beam_evaluations == b.totals.beam_evaluations);
+  CHECK(a.totals.instructions == b.totals.instructions);
+}
+
+render_options with_packets(render_options o, bool packets) {
+  o.packets = packets;
+  return o;
+}
+
+/// h rendered in reduced AA and in IA, packets against one pixel at a time.
+void check_tape(const expression& h, const scene& s, render_options o) {
+  for (const bool shrink : {true, false}) {
+    o.shrink_tapes = shrink;
+    using raa = number_type_t<arithmetic::raa>;
+    using ia = number_type_t<arithmetic::ia>;
+    const frame a = render<raa>(h, s, with_packets(o, true)),
+                b = render<raa>(h, s, with_packets(o, false));
+    check_same_frame(a, b);
+    const frame c = render<ia>(h, s, with_packets(o, true)),
+                d = render<ia>(h, s, with_packets(o, false));
+    check_same_frame(c, d);
+  }
+}
+
+scene unit_view() {
+  scene s;
+  s.bounds = {glm::dvec3(-1.0), glm::dvec3(1.0)};
+  s.view.eye = {2.6, -3.4, 2.2};
+  s.view.fov_degrees = 36;
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("packets render the frame of one pixel at a time: Table 1, compiled and parsed",
+          "[raycast][packets]") {
+  for (const arithmetic a : {arithmetic::ia, arithmetic::aa, arithmetic::raa})
+    for (const ray_domain domain : {ray_domain::box, ray_domain::far_plane}) {
+      render_options o;
+      o.width = 37; // partial tiles, and rows of 16 + 16 + 5 pixels
+      o.height = 29;
+      o.arith = a;
+      o.domain = domain;
+      o.threads = 2;
+      surfaces::for_each([&](auto surface) {
+        INFO(surface.name << ", " << to_string(a) << (domain == ray_domain::box ? ", box" : ", far"));
+        const frame p = examples::render_catalog(surface.name, with_packets(o, true));
+        const frame q = examples::render_catalog(surface.name, with_packets(o, false));
+        CHECK(p.totals.hits > 0);
+        check_same_frame(p, q);
+        if (a == arithmetic::raa && domain == ray_domain::box) // a tape's normals in packets
+          check_tape(parse(surface.equation), surface.view(), o);
+      });
+    }
+}
+
+TEST_CASE("packets render the frame of one pixel at a time: random quadrics, quartics, CSG",
+          "[raycast][packets]") {
+  rctest::rng g(20261218);
+  const scene s = unit_view();
+  render_options o;
+  o.width = 43;
+  o.height = 35;
+  o.threads = 2;
+  const auto c = [&](double lo, double hi) { return rctest::number(g.uniform(lo, hi)); };
+  for (int round = 0; round < 6; ++round) {
+    const std::string quadric = c(0.3, 2) + "x^2 + " + c(-1, 2) + "y^2 + " + c(0.3, 2) +
+                                "z^2 + " + c(-1, 1) + "xy + " + c(-1, 1) + "z - " + c(0.1, 0.6);
+    const std::string quartic = "x^4 + y^4 + z^4 - " + c(0.5, 1.5) + "(x^2 + y^2 + z^2) + " +
+                                c(-0.2, 0.4) + " + " + c(-0.5, 0.5) + "xyz";
+    const std::string model = rctest::csg(g, 2);
+    for (const std::string& text : {quadric, quartic, model}) {
+      INFO(text);
+      check_tape(parse(text), s, o);
+    }
+  }
+}
