@@ -9,8 +9,8 @@
 
 namespace bench {
 
-inline std::optional<double> run_peer(const std::string& peer, const std::string& surface,
-                                      int size, unsigned threads) {
+inline std::optional<double> run_peer(const std::string& peer, const std::string& surface, int size,
+                                      unsigned threads) {
   const std::string command = peer + " --surface " + surface + " --size " + std::to_string(size) +
                               " --threads " + std::to_string(threads) + " --reps 1 --warmup 1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);

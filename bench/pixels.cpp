@@ -140,8 +140,7 @@ int main(int argc, char** argv) {
         "pixel with its ray set up; one pixel at a time: the defaults without packets (the same "
         "frame).\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up | "
         "floor ms | defaults / floor | time / time at "
-     << sizes.front() << " |"
-     << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
+     << sizes.front() << " |" << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
      << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|"
      << (peer.empty() ? "" : "---:|---:|") << '\n';
   double first = 0;

@@ -58,6 +58,7 @@ struct settings {
   bool model = false;                     // the equation came from --model
   cost_measure heatmap_of = cost_measure::evaluations;
   double fov = examples::default_fov;
+  double ortho = 0; ///< --ortho: an orthographic view this tall; 0: the pinhole
 };
 
 std::vector<std::string> surface_names() {
@@ -382,8 +383,8 @@ int run_equation(settings& s, double bytes) {
   // Every input checked: now the search, if there is no box.
   const bool searched = s.box.empty();
   const box b = searched ? examples::plausible_box(h) : parse_box(s.box);
-  const scene view =
-      examples::framing(b, double(s.render.width) / s.render.height, s.fov, eye, target);
+  scene view = examples::framing(b, double(s.render.width) / s.render.height, s.fov, eye, target);
+  view.view.ortho_height = s.ortho;
   const glm::dvec3 sight = view.view.target - view.view.eye;
   if (!(glm::length(sight) > 0)) throw usage_error("--eye and --target must be different points");
   if (!(glm::length(glm::cross(sight, view.view.up)) > 1e-9 * glm::length(sight)))
@@ -393,13 +394,15 @@ int run_equation(settings& s, double bytes) {
 
   render_options o = s.render;
   o.progress = progress_for("equation", s.quiet);
+  if (s.ortho > 0) o.beams = false; // cast per ray either way (beams_serve): say so
   const frame f = examples::render_equation(h, view, o);
   write_outputs(f, s);
   if (!s.quiet) {
     print_summary("equation", o, f);
-    std::printf("  box %s,%s%s, eye %s, target %s, fov %g\n", point_text(b.lo).c_str(),
+    std::printf("  box %s,%s%s, eye %s, target %s, %s %g\n", point_text(b.lo).c_str(),
                 point_text(b.hi).c_str(), searched ? " (searched; --box sets it)" : "",
-                point_text(view.view.eye).c_str(), point_text(view.view.target).c_str(), s.fov);
+                point_text(view.view.eye).c_str(), point_text(view.view.target).c_str(),
+                s.ortho > 0 ? "ortho" : "fov", s.ortho > 0 ? s.ortho : s.fov);
   }
   return 0;
 }
@@ -483,9 +486,24 @@ int run(int argc, char** argv) {
   view_options.push_back(app.add_option(
       "--target", s.target,
       "The point the camera looks at for --equation: x,y,z (default: the box's centre)"));
-  view_options.push_back(
+  CLI::Option* fov_option =
       app.add_option("--fov", s.fov, "The vertical field of view for --equation, in degrees")
-          ->capture_default_str());
+          ->capture_default_str();
+  view_options.push_back(fov_option);
+  view_options.push_back(
+      app.add_option("--ortho", s.ortho,
+                     "An orthographic view for --equation, this tall in scene units (the width "
+                     "follows the image), instead of the pinhole: parallel rays from the plane "
+                     "through the eye, cast per ray")
+          ->check(CLI::Validator(
+              [](const std::string& text) {
+                double height = 0;
+                return CLI::detail::lexical_cast(text, height) && height > 0 && height < 1e300
+                           ? std::string()
+                           : "must be a height > 0 in scene units, got " + text;
+              },
+              "HEIGHT > 0"))
+          ->excludes(fov_option));
   app.add_option("-a,--arithmetic", arith, "ia (interval), aa (affine), raa (reduced affine)")
       ->check(CLI::IsMember(arithmetics))
       ->capture_default_str();

@@ -75,7 +75,8 @@ TEST_CASE("packets render the frame of one pixel at a time: Table 1, compiled an
       o.domain = domain;
       o.threads = 2;
       surfaces::for_each([&](auto surface) {
-        INFO(surface.name << ", " << to_string(a) << (domain == ray_domain::box ? ", box" : ", far"));
+        INFO(surface.name << ", " << to_string(a)
+                          << (domain == ray_domain::box ? ", box" : ", far"));
         const frame p = examples::render_catalog(surface.name, with_packets(o, true));
         const frame q = examples::render_catalog(surface.name, with_packets(o, false));
         CHECK(p.totals.hits > 0);
@@ -96,8 +97,8 @@ TEST_CASE("packets render the frame of one pixel at a time: random quadrics, qua
   o.threads = 2;
   const auto c = [&](double lo, double hi) { return rctest::number(g.uniform(lo, hi)); };
   for (int round = 0; round < 6; ++round) {
-    const std::string quadric = c(0.3, 2) + "x^2 + " + c(-1, 2) + "y^2 + " + c(0.3, 2) +
-                                "z^2 + " + c(-1, 1) + "xy + " + c(-1, 1) + "z - " + c(0.1, 0.6);
+    const std::string quadric = c(0.3, 2) + "x^2 + " + c(-1, 2) + "y^2 + " + c(0.3, 2) + "z^2 + " +
+                                c(-1, 1) + "xy + " + c(-1, 1) + "z - " + c(0.1, 0.6);
     const std::string quartic = "x^4 + y^4 + z^4 - " + c(0.5, 1.5) + "(x^2 + y^2 + z^2) + " +
                                 c(-0.2, 0.4) + " + " + c(-0.5, 0.5) + "xyz";
     const std::string model = rctest::csg(g, 2);

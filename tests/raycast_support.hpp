@@ -104,7 +104,7 @@ inline void check_frame(const frame& f, const scene& s, const render_options& o)
       const glm::dvec3 dir = ray_direction(s.view, o.width, o.height, i, j);
       double lo = 0, hi = std::numeric_limits<double>::infinity();
       if (o.domain == ray_domain::box) {
-        const auto span = clip(s.bounds, s.view.eye, dir);
+        const auto span = clip(s.bounds, ray_origin(s.view, o.width, o.height, i, j), dir);
         if (!span) {
           ++bad_depth;
           continue;

@@ -148,6 +148,71 @@ TEST_CASE("the sphere against its closed form", "[raycast][sphere]") {
               renders, size, size, tolerated_total, worst);
 }
 
+TEST_CASE("an orthographic view of the sphere against its closed form", "[raycast][ortho]") {
+  const surfaces::sphere s;
+  scene view = s.view();
+  view.view.ortho_height = 2.5;
+  constexpr int width = 41, height = 33;
+  SECTION("the rays: parallel to the view, from the plane through the eye") {
+    const glm::dvec3 forward = glm::normalize(view.view.target - view.view.eye);
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{20, 16}, std::pair{40, 32}}) {
+      CHECK(ray_direction(view.view, width, height, i, j) == forward);
+      const glm::dvec3 o = ray_origin(view.view, width, height, i, j);
+      CHECK(std::abs(glm::dot(o - view.view.eye, forward)) < 1e-14);
+    }
+    // The centre pixel's ray starts at the eye; the corners' span the height.
+    CHECK(glm::length(ray_origin(view.view, width, height, 20, 16) - view.view.eye) < 1e-14);
+    const double span = glm::length(ray_origin(view.view, width, height, 0, 0) -
+                                    ray_origin(view.view, width, height, 0, height - 1));
+    CHECK(span == Approx(2.5 * (height - 1) / height).epsilon(1e-12));
+  }
+  SECTION("every configuration finds the closed form's hits, per ray even with beams on") {
+    for (const config& c : all_configs())
+      for (const ray_domain d : {ray_domain::box, ray_domain::far_plane}) {
+        render_options o = options_for(c, width);
+        o.width = width;
+        o.height = height;
+        o.domain = d;
+        INFO(name_of(c) << (d == ray_domain::box ? ", box" : ", far plane"));
+        const frame f = render(s, view, o);
+        check_frame(f, view, o);
+        const double tol = o.tolerance * view.bounds.diagonal();
+        std::size_t hits = 0, wrong = 0, depth_errors = 0, tiled = 0;
+        for (int j = 0; j < height; ++j)
+          for (int i = 0; i < width; ++i) {
+            const std::size_t k = std::size_t(j) * width + std::size_t(i);
+            const sphere_truth truth = sphere_hit(ray_origin(view.view, width, height, i, j),
+                                                  ray_direction(view.view, width, height, i, j));
+            tiled += f.beam_level[k] != 0;
+            if (std::abs(truth.distance - 1) < 4 * tol) continue; // grazing rays
+            hits += truth.t.has_value();
+            if (is_hit(f, k) != truth.t.has_value()) {
+              ++wrong;
+              continue;
+            }
+            if (truth.t && std::abs(f.depth[k] - *truth.t) > tol + 1e-6 * *truth.t) ++depth_errors;
+          }
+        CAPTURE(hits, wrong, depth_errors, tiled);
+        // The disc of radius 1 in a 2.5-tall view: about half the pixels.
+        CHECK(hits > std::size_t(width * height / 3));
+        CHECK(wrong == 0);
+        CHECK(depth_errors == 0);
+        CHECK(tiled == 0); // the tile pass serves pinholes only
+      }
+  }
+  SECTION("a bad height is refused; 0 is the pinhole") {
+    render_options o;
+    o.width = o.height = 8;
+    for (const double bad : {-1.0, std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()}) {
+      view.view.ortho_height = bad;
+      CHECK_THROWS_AS(render(s, view, o), std::invalid_argument);
+    }
+    view.view.ortho_height = 0;
+    CHECK(render(s, view, o).totals.hits > 0);
+  }
+}
+
 TEST_CASE("surface normals: unit at regular points, none at singular ones", "[raycast][normal]") {
   SECTION("sphere: the normal is the position") {
     const surfaces::sphere s;

@@ -19,11 +19,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
-#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -127,7 +127,8 @@ struct render_options {
   /// Beams: a tile pass clears empty space for whole tiles of rays before
   /// each pixel's own search (same answers, far fewer evaluations); false
   /// casts every ray from its box entry, as the paper does. Views within
-  /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
+  /// about 2e-6 degrees of 180, and orthographic views, are cast per ray
+  /// either way (beams_serve).
   bool beams = true;
   /// A surface with a tape (a parsed expression) runs it shrunk per region:
   /// each min and max decided there replaced by its winner (tape.hpp), per
@@ -213,34 +214,47 @@ struct frame {
 struct image_plane {
   image_plane(const camera& c, int width, int height) noexcept
       : forward(glm::normalize(c.target - c.eye)), right(glm::normalize(glm::cross(forward, c.up))),
-        up(glm::cross(right, forward)), half(std::tan(glm::radians(c.fov_degrees) / 2)),
-        width(width), height(height) {}
+        up(glm::cross(right, forward)), eye(c.eye), ortho(c.ortho_height > 0),
+        half(ortho ? c.ortho_height / 2 : std::tan(glm::radians(c.fov_degrees) / 2)), width(width),
+        height(height) {}
 
-  /// Pixel column i's centre on the plane at unit distance along forward,
-  /// in units of right (non-decreasing in i, also in floating point).
+  /// Pixel column i's centre on the plane at unit distance along forward
+  /// (orthographic: on the plane through the eye), in units of right
+  /// (non-decreasing in i, also in floating point).
   double u(int i) const noexcept { return (2.0 * (i + 0.5) / width - 1.0) * half * width / height; }
   /// Pixel row j's centre, in units of up (non-increasing in j).
   double v(int j) const noexcept { return (1.0 - 2.0 * (j + 0.5) / height) * half; }
 
   /// The unit direction of the ray through the centre of pixel (i, j).
   glm::dvec3 direction(int i, int j) const noexcept { return direction(u(i), v(j)); }
+  /// Where that ray starts: the eye, or orthographic, the pixel's centre on
+  /// the plane through the eye.
+  glm::dvec3 origin(int i, int j) const noexcept {
+    return ortho ? eye + u(i) * right + v(j) * up : eye;
+  }
   /// The same from the pixel's u(i) and v(j), where a loop has them already
   /// (the same bits: u and v are pure functions of i and j). Spelled out as
   /// glm::normalize computes it: the tile pass's direction_slack bounds the
   /// rounding of exactly these steps (w, then one scale for all three axes).
   glm::dvec3 direction(double u_i, double v_j) const noexcept {
+    if (ortho) return forward;
     const glm::dvec3 w = forward + u_i * right + v_j * up;
     return w * (1.0 / std::sqrt(glm::dot(w, w)));
   }
 
-  glm::dvec3 forward, right, up;
-  double half; ///< tan of half the vertical field of view
+  glm::dvec3 forward, right, up, eye;
+  bool ortho;  ///< parallel rays from the plane through the eye
+  double half; ///< tan of half the vertical field of view; orthographic: half the height
   int width, height;
 };
 
 /// The unit direction of the ray through the centre of pixel (i, j).
 inline glm::dvec3 ray_direction(const camera& c, int width, int height, int i, int j) noexcept {
   return image_plane(c, width, height).direction(i, j);
+}
+/// Where that ray starts (the eye, for a pinhole).
+inline glm::dvec3 ray_origin(const camera& c, int width, int height, int i, int j) noexcept {
+  return image_plane(c, width, height).origin(i, j);
 }
 
 /// h restricted to a ray: f(t) = h(origin + t dir), as generic as h, so that
@@ -391,9 +405,15 @@ inline void check(const scene& s) {
   if (!(glm::length(forward) > 0) || !(glm::length(glm::cross(forward, s.view.up)) > 0))
     throw std::invalid_argument(
         "render: the camera needs eye != target and an up vector not along the view");
-  if (!(s.view.fov_degrees > 0 && s.view.fov_degrees < 180))
+  if (s.view.ortho_height != 0) {
+    if (!(s.view.ortho_height > 0 && s.view.ortho_height < 1e300))
+      throw std::invalid_argument(
+          "render: an orthographic view's height must be finite and > 0 (0: a pinhole), got " +
+          std::to_string(s.view.ortho_height));
+  } else if (!(s.view.fov_degrees > 0 && s.view.fov_degrees < 180)) {
     throw std::invalid_argument("render: the field of view must be in (0, 180) degrees, got " +
                                 std::to_string(s.view.fov_degrees));
+  }
 }
 
 /// A frame of n pixels, every pixel a miss; says how much memory it wanted
@@ -487,11 +507,12 @@ public:
   /// instructions (0 without beams); `counter`: the instructions its thread
   /// has run (tape_pieces), or null. With `defer_shading`, a hit's normal
   /// and colour wait for shade() (normals in packets: normal_packets).
-  pixel_search(const frame_job& job, std::size_t k, const glm::dvec3& dir, double shared,
-               double shared_instructions, const std::size_t* counter,
+  pixel_search(const frame_job& job, std::size_t k, const glm::dvec3& origin, const glm::dvec3& dir,
+               double shared, double shared_instructions, const std::size_t* counter,
                bool defer_shading = false) noexcept
-      : job_(job), k_(k), dir_(dir), shared_(shared), shared_instructions_(shared_instructions),
-        counter_(counter), defer_shading_(defer_shading) {}
+      : job_(job), k_(k), origin_(origin), dir_(dir), shared_(shared),
+        shared_instructions_(shared_instructions), counter_(counter),
+        defer_shading_(defer_shading) {}
 
   /// Searches [lo, hi] with h, if the parts before held no root: false
   /// once one has (the pixel is drawn, with h's normal). The parts must
@@ -506,14 +527,14 @@ public:
     const std::size_t run_before = counter_ ? *counter_ : 0;
     root_options left = job_.ro;
     left.max_evaluations -= std::min(left.max_evaluations, stats_.inclusion_evaluations());
-    auto result = cast_ray<X>(h, job_.s.view.eye, dir_, lo, hi, left);
+    auto result = cast_ray<X>(h, origin_, dir_, lo, hi, left);
     stats_ += result.stats;
     if (result.root) {
       pending_ = false;
       const double t = result.root->t;
       job_.out.status[k_] = pixel_status(1 + int(result.root->status));
       job_.out.depth[k_] = t;
-      hit_ = job_.s.view.eye + t * dir_;
+      hit_ = origin_ + t * dir_;
       if (defer_shading_)
         unshaded_ = true;
       else
@@ -549,7 +570,7 @@ public:
 private:
   const frame_job& job_;
   std::size_t k_;
-  glm::dvec3 dir_, hit_{0.0};
+  glm::dvec3 origin_, dir_, hit_{0.0};
   double shared_, shared_instructions_;
   const std::size_t* counter_;
   std::size_t instructions_ = 0;
@@ -595,13 +616,13 @@ void normal_packets(const tape_ref& h, std::span<Search> searches) {
 /// The ray's search domain: its overlap with the box, or the paper's [0, T].
 /// False, and t0 and t1 untouched, when there is none.
 inline bool ray_domain_of(const scene& s, const render_options& o, double far,
-                          const glm::dvec3& dir, double& t0, double& t1) {
+                          const glm::dvec3& origin, const glm::dvec3& dir, double& t0, double& t1) {
   if (o.domain == ray_domain::far_plane) {
     t0 = 0;
     t1 = far;
     return true;
   }
-  const auto span = clip(s.bounds, s.view.eye, dir);
+  const auto span = clip(s.bounds, origin, dir);
   if (!span) return false;
   std::tie(t0, t1) = *span;
   return true;
@@ -621,14 +642,16 @@ inline box clip_box(const scene& s, double far) {
   return {s.bounds.lo - margin, s.bounds.hi + margin};
 }
 
-/// Whether the tile pass serves a frame's view: its pixel centres' u and v
-/// within beam_max_plane_coordinate (beam.hpp); a wider view is cast per ray.
+/// Whether the tile pass serves a frame's view: a pinhole's, its pixel
+/// centres' u and v within beam_max_plane_coordinate (beam.hpp); a wider
+/// view is cast per ray, and so is an orthographic one (the tile pass's
+/// chunks and their bounds are a pinhole's frusta).
 inline bool beams_serve(const image_plane& plane) noexcept {
+  if (plane.ortho) return false;
   const double u = std::max(std::abs(plane.u(0)), std::abs(plane.u(plane.width - 1)));
   const double v = std::max(std::abs(plane.v(0)), std::abs(plane.v(plane.height - 1)));
   return u <= beam_max_plane_coordinate && v <= beam_max_plane_coordinate;
 }
-
 
 /// h, and for a tape h with `pieces` for its root searches to shrink it in.
 template <class H>
@@ -674,9 +697,10 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
         for (int i = 0; i < o.width; ++i) {
           const glm::dvec3 dir = job.plane.direction(i, j);
           double t0, t1;
-          if (!ray_domain_of(job.s, o, job.far, dir, t0, t1)) continue;
+          const glm::dvec3 origin = job.plane.origin(i, j);
+          if (!ray_domain_of(job.s, o, job.far, origin, dir, t0, t1)) continue;
           pixel_search<X, H> pixel(job, std::size_t(j) * std::size_t(o.width) + std::size_t(i),
-                                   dir, 0.0, 0.0, counter);
+                                   origin, dir, 0.0, 0.0, counter);
           pixel.search(surface, t0, t1);
           pixel.finish(stats[worker]);
         }
@@ -710,7 +734,8 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
     for (int i = t.i0; i < t.i1; ++i) {
       beam_ray& r = rays[t.index(i, j)];
       r.dir = job.plane.direction(us[i], vs[j]);
-      if (ray_domain_of(job.s, job.o, job.far, r.dir, r.t0, r.t1)) set_depths(job.plane, r);
+      if (ray_domain_of(job.s, job.o, job.far, job.s.view.eye, r.dir, r.t0, r.t1))
+        set_depths(job.plane, r);
     }
 }
 
@@ -796,7 +821,8 @@ struct leaf_caster {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
         searches.emplace_back(job, std::size_t(j) * std::size_t(job.o.width) + std::size_t(i),
-                              r.dir, r.shared, r.shared_instructions, counter, normals_in_packets);
+                              job.s.view.eye, r.dir, r.shared, r.shared_instructions, counter,
+                              normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
@@ -884,7 +910,11 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                              job.plane.up, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
                              shrink ? &tapes[worker] : nullptr);
-        leaf_caster<X, H> cast_leaf{job,           top, rays, searches[worker], stats[worker],
+        leaf_caster<X, H> cast_leaf{job,
+                                    top,
+                                    rays,
+                                    searches[worker],
+                                    stats[worker],
                                     counter_of(surface),
                                     o.packets && std::same_as<H, tape_ref>};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
@@ -906,8 +936,8 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   check(s);
   const auto start = std::chrono::steady_clock::now();
   frame out = blank_frame(s, o.width, o.height);
-  frame_job job{s, o, out, search_options(s, o), far_plane(s),
-                image_plane(s.view, o.width, o.height)};
+  frame_job job{
+      s, o, out, search_options(s, o), far_plane(s), image_plane(s.view, o.width, o.height)};
   std::vector<root_stats> stats;
   // A surface with a tape is cast through a reference to it, so that its
   // tape shrunk per tile is the same type: one ray caster either way.

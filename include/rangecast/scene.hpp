@@ -40,12 +40,17 @@ inline std::optional<std::pair<double, double>> clip(const box& b, const glm::dv
   return std::pair{enter, exit};
 }
 
-/// A pinhole camera.
+/// A pinhole camera, or with ortho_height > 0 an orthographic one: rays
+/// parallel to target - eye, starting on the plane through eye across it
+/// (a CAD view, or a heightmap as libfive and Fidget render them).
 struct camera {
   glm::dvec3 eye{0.0, 0.0, 5.0};
   glm::dvec3 target{0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
-  double fov_degrees = 40.0; ///< vertical field of view
+  double fov_degrees = 40.0; ///< vertical field of view (pinhole)
+  /// Orthographic: the view's height in scene units (its width follows the
+  /// image's aspect), as fov_degrees is vertical; 0: the pinhole.
+  double ortho_height = 0.0;
 };
 
 /// A directional light, given as the direction towards it.
