@@ -394,7 +394,6 @@ int run_equation(settings& s, double bytes) {
 
   render_options o = s.render;
   o.progress = progress_for("equation", s.quiet);
-  if (s.ortho > 0) o.beams = false; // cast per ray either way (beams_serve): say so
   const frame f = examples::render_equation(h, view, o);
   write_outputs(f, s);
   if (!s.quiet) {
@@ -494,7 +493,7 @@ int run(int argc, char** argv) {
       app.add_option("--ortho", s.ortho,
                      "An orthographic view for --equation, this tall in scene units (the width "
                      "follows the image), instead of the pinhole: parallel rays from the plane "
-                     "through the eye, cast per ray")
+                     "through the eye")
           ->check(CLI::Validator(
               [](const std::string& text) {
                 double height = 0;

@@ -292,12 +292,12 @@ endif()
 if(NOT out MATCHES "^equation +raa +pure +beams +32x32 .*hits +[1-9][0-9]* .*\n  box -1\\.2,-1\\.2,-1\\.2,1\\.2,1\\.2,1\\.2 \\(searched; --box sets it\\), eye [-0-9.,]+, target 0,0,0, fov 32\n$")
   fail("equation run: unexpected summary: [${out}]")
 endif()
-# An orthographic view: parallel rays, per ray, the summary says so.
+# An orthographic view: parallel rays, through the tile pass too.
 execute_process(COMMAND "${RENDER}" --equation "x^2 + y^2 + z^2 - 1" --box -1.2,1.2 --ortho 2.5
   --size 32 -o tmp/ortho.png
   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE ortho_out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/tmp/ortho.png"
-    OR NOT ortho_out MATCHES "^equation +raa +pure +per-ray +32x32 .*hits +[1-9][0-9]* .*, ortho 2\\.5\n$")
+    OR NOT ortho_out MATCHES "^equation +raa +pure +beams +32x32 .*hits +[1-9][0-9]* .*, ortho 2\\.5\n$")
   fail("orthographic run: exit status ${rc}, stdout [${ortho_out}], stderr [${err}]")
 else()
   message(STATUS "ok   orthographic run: --ortho 2.5")

@@ -107,11 +107,11 @@ scene_check check_against_closed_form(const frame& f, const scene& s, const rend
     for (int i = 0; i < o.width; ++i) {
       const std::size_t k = std::size_t(j) * std::size_t(o.width) + std::size_t(i);
       ++c.pixels;
-      const glm::dvec3 dir = plane.direction(i, j);
-      const auto span = clip(s.bounds, s.view.eye, dir);
+      const glm::dvec3 dir = plane.direction(i, j), origin = plane.origin(i, j);
+      const auto span = clip(s.bounds, origin, dir);
       if (!span) continue;
       std::vector<crossing> roots;
-      roots_along(dir, span->first, span->second, roots);
+      roots_along(origin, dir, span->first, span->second, roots);
       const crossing* first = nullptr;
       for (const crossing& r : roots)
         if (!first || r.t < first->t) first = &r;
@@ -157,26 +157,35 @@ scene random_view(rctest::rng& g) {
   return s;
 }
 
+/// The same, orthographic: a view from 1.5 to 3 times the box's half side tall.
+scene random_ortho_view(rctest::rng& g) {
+  scene s = random_view(g);
+  s.view.ortho_height = g.uniform(1.5, 3.0) * s.bounds.hi.x;
+  return s;
+}
+
 template <class X>
 void check_random_scenes(const char* arith) {
   rctest::rng g(20261216);
-  for (int n = 0; n < 8; ++n) {
-    const scene s = random_view(g);
+  for (int n = 0; n < 10; ++n) {
+    // Every other scene orthographic: parallel rays through the tile pass.
+    const scene s = n % 2 ? random_ortho_view(g) : random_view(g);
     render_options o;
     o.width = o.height = 40;
     o.threads = 2;
     const quadric q1 = random_quadric(g), q2 = random_quadric(g);
     const auto along = [&](const quadric& q) {
-      return [&, q](const glm::dvec3& d, double t0, double t1, std::vector<crossing>& out) {
-        roots_of(q.along(s.view.eye, d), t0, t1, out);
-      };
+      return [q](const glm::dvec3& e, const glm::dvec3& d, double t0, double t1,
+                 std::vector<crossing>& out) { roots_of(q.along(e, d), t0, t1, out); };
     };
     {
       const frame f = render<X>(q1, s, o);
       check_frame(f, s, o);
       const scene_check c = check_against_closed_form(f, s, o, along(q1));
-      INFO(arith << ", quadric " << n << ": " << c.hits_known << " known first roots; "
-                 << c.first_failure);
+      INFO(arith << ", quadric " << n << (n % 2 ? " (orthographic)" : "") << ": " << c.hits_known
+                 << " known first roots; " << c.first_failure);
+      CHECK(f.totals.beam_evaluations > 0); // the tile pass served the view
+      CHECK(c.hits_known > 0);
       CHECK(c.lost == 0);
       CHECK(c.late == 0);
       CHECK(c.far_proven == 0);
@@ -186,13 +195,14 @@ void check_random_scenes(const char* arith) {
       const quartic h{q1, q2};
       const frame f = render<X>(h, s, o);
       check_frame(f, s, o);
-      const auto both = [&](const glm::dvec3& d, double t0, double t1, std::vector<crossing>& out) {
-        along(q1)(d, t0, t1, out);
-        along(q2)(d, t0, t1, out);
+      const auto both = [&](const glm::dvec3& e, const glm::dvec3& d, double t0, double t1,
+                            std::vector<crossing>& out) {
+        along(q1)(e, d, t0, t1, out);
+        along(q2)(e, d, t0, t1, out);
       };
       const scene_check c = check_against_closed_form(f, s, o, both);
-      INFO(arith << ", quartic " << n << ": " << c.hits_known << " known first roots; "
-                 << c.first_failure);
+      INFO(arith << ", quartic " << n << (n % 2 ? " (orthographic)" : "") << ": " << c.hits_known
+                 << " known first roots; " << c.first_failure);
       CHECK(c.lost == 0);
       CHECK(c.late == 0);
       CHECK(c.far_proven == 0);

@@ -53,8 +53,9 @@ std::vector<view_case> views() {
 }
 
 std::string describe(const view_case& c) {
-  return "eye at " + std::to_string(c.distance) + ", fov " + std::to_string(c.fov) + ", " +
-         std::to_string(c.width) + "x" + std::to_string(c.height);
+  return "eye at " + std::to_string(c.distance) +
+         (c.fov > 0 ? ", fov " + std::to_string(c.fov) : ", ortho " + std::to_string(-c.fov)) +
+         ", " + std::to_string(c.width) + "x" + std::to_string(c.height);
 }
 
 /// |a - b| as a rational.
@@ -104,6 +105,41 @@ TEST_CASE("every pixel's direction lies within direction_slack of F + u R + v U,
   CHECK(worst_of_old > 1);      // the views where the old bound failed are still tried
 }
 
+TEST_CASE("parallel rays' points lie within parallel_slack of the chunks' points, exactly",
+          "[raycast][beams][views][ortho]") {
+  // Orthographic views from near and far eyes, small and large heights.
+  double worst_origin = 0;
+  for (const double eye_distance : {1.6, 1e3, 1e6})
+    for (const double height : {1e-3, 2.0, 1e4}) {
+      camera c = tilted_camera(eye_distance, 32);
+      c.ortho_height = height;
+      const image_plane plane(c, 31, 17);
+      const glm::dvec3 f = plane.forward, r = plane.right, up = plane.up;
+      const detail::parallel_slack slack(c.eye, f, r, up);
+      for (int j = 0; j < plane.height; j += 4)
+        for (int i = 0; i < plane.width; i += 5) {
+          const double u = plane.u(i), v = plane.v(j);
+          const glm::dvec3 dir = plane.direction(i, j), o = plane.origin(i, j);
+          REQUIRE(dir == f);
+          const double origin_slack = slack.origin(std::abs(u), std::abs(v));
+          const Q forward = Q(dir.x) * Q(f.x) + Q(dir.y) * Q(f.y) + Q(dir.z) * Q(f.z);
+          for (int k = 0; k < 3; ++k) {
+            INFO("eye at " << eye_distance << ", height " << height << ", pixel " << i << "," << j
+                           << ", axis " << k);
+            // D = dir / (dir . F) against F
+            CHECK(distance(Q(dir[k]) / forward, Q(f[k])) <= Q(slack.direction()));
+            const Q exact = Q(c.eye[k]) + Q(u) * Q(r[k]) + Q(v) * Q(up[k]);
+            const Q off = distance(Q(o[k]), exact);
+            CHECK(off <= Q(origin_slack));
+            if (origin_slack > 0) worst_origin = std::max(worst_origin, double(off / origin_slack));
+          }
+        }
+    }
+  INFO("largest origin deviation: " << worst_origin << " of the slack");
+  CHECK(worst_origin <= 1);
+  CHECK(worst_origin > 1e-3); // not vacuous
+}
+
 TEST_CASE("direction_slack gives up where its bound does not hold", "[raycast][beams][views]") {
   const glm::dvec3 f(0, 0, 1), r(1, 0, 0), up(0, 1, 0);
   CHECK(detail::direction_slack(f, r, up)(0, 0) > 0);
@@ -150,6 +186,40 @@ TEST_CASE("every end of a ray's box overlap lies in clip_box, for near and far e
     INFO(describe(c));
     CHECK(ends > 0);
   }
+}
+
+TEST_CASE("every end of a parallel ray's box overlap lies in clip_box",
+          "[raycast][beams][views][ortho]") {
+  rctest::rng g(11);
+  for (const double distance : {1.6, 1e3, 1e6})
+    for (const double height : {1e-3, 3.0, 1e4}) {
+      scene s;
+      s.bounds = {glm::dvec3(-2.0), glm::dvec3(2.0)};
+      s.view = tilted_camera(distance, 32);
+      s.view.ortho_height = height;
+      const image_plane plane(s.view, 29, 23);
+      const double far = detail::far_plane(s);
+      const box cut = detail::clip_box(s, far, std::abs(plane.u(0)) + std::abs(plane.v(0)));
+      std::size_t ends = 0;
+      for (int n = 0; n < 100; ++n) {
+        const int i = int(g.next() % 29u), j = int(g.next() % 23u);
+        const glm::dvec3 dir = plane.direction(i, j), o = plane.origin(i, j);
+        const auto span = clip(s.bounds, o, dir);
+        if (!span) continue;
+        for (const double t : {span->first, span->second}) {
+          ++ends;
+          for (int k = 0; k < 3; ++k) {
+            const Q at = Q(o[k]) + Q(t) * Q(dir[k]);
+            INFO("eye at " << distance << ", height " << height << ", t " << t << ", axis " << k);
+            CHECK(at >= Q(cut.lo[k]));
+            CHECK(at <= Q(cut.hi[k]));
+          }
+        }
+      }
+      INFO("eye at " << distance << ", height " << height);
+      // A view 1e-3 tall may pass beside the box, one 1e4 tall between its pixels.
+      if (height == 3.0) CHECK(ends > 0);
+    }
 }
 
 TEST_CASE("the hand-off from tile to pixel keeps from <= first_end <= to, or is empty",
@@ -205,11 +275,18 @@ struct sphere_or_torus {
 
 template <class X>
 void check_views(const char* arith) {
-  for (const view_case& c : views())
+  std::vector<view_case> cases = views();
+  // Orthographic (fov < 0 here: its height is -fov): near and far eyes, a
+  // view filling the frame, a sliver of it, and the box small inside.
+  for (const double distance : {1.6, 1e3})
+    for (const double height : {0.05, 4.5, 20.0})
+      cases.push_back({distance, -height, 25, 21}); // odd: the centre ray through the origin
+  for (const view_case& c : cases)
     for (const bool torus : {false, true}) {
       scene s;
       s.bounds = {glm::dvec3(-2.0), glm::dvec3(2.0)};
-      s.view = tilted_camera(c.distance, c.fov);
+      s.view = tilted_camera(c.distance, c.fov > 0 ? c.fov : 32);
+      if (c.fov < 0) s.view.ortho_height = -c.fov;
       render_options o;
       o.width = c.width;
       o.height = c.height;

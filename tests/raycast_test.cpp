@@ -166,39 +166,43 @@ TEST_CASE("an orthographic view of the sphere against its closed form", "[raycas
                                     ray_origin(view.view, width, height, 0, height - 1));
     CHECK(span == Approx(2.5 * (height - 1) / height).epsilon(1e-12));
   }
-  SECTION("every configuration finds the closed form's hits, per ray even with beams on") {
+  SECTION("every configuration finds the closed form's hits, with beams and per ray") {
     for (const config& c : all_configs())
-      for (const ray_domain d : {ray_domain::box, ray_domain::far_plane}) {
-        render_options o = options_for(c, width);
-        o.width = width;
-        o.height = height;
-        o.domain = d;
-        INFO(name_of(c) << (d == ray_domain::box ? ", box" : ", far plane"));
-        const frame f = render(s, view, o);
-        check_frame(f, view, o);
-        const double tol = o.tolerance * view.bounds.diagonal();
-        std::size_t hits = 0, wrong = 0, depth_errors = 0, tiled = 0;
-        for (int j = 0; j < height; ++j)
-          for (int i = 0; i < width; ++i) {
-            const std::size_t k = std::size_t(j) * width + std::size_t(i);
-            const sphere_truth truth = sphere_hit(ray_origin(view.view, width, height, i, j),
-                                                  ray_direction(view.view, width, height, i, j));
-            tiled += f.beam_level[k] != 0;
-            if (std::abs(truth.distance - 1) < 4 * tol) continue; // grazing rays
-            hits += truth.t.has_value();
-            if (is_hit(f, k) != truth.t.has_value()) {
-              ++wrong;
-              continue;
+      for (const ray_domain d : {ray_domain::box, ray_domain::far_plane})
+        for (const bool beams : {true, false}) {
+          render_options o = options_for(c, width);
+          o.beams = beams;
+          o.width = width;
+          o.height = height;
+          o.domain = d;
+          INFO(name_of(c) << (d == ray_domain::box ? ", box" : ", far plane")
+                          << (beams ? ", beams" : ", per ray"));
+          const frame f = render(s, view, o);
+          check_frame(f, view, o);
+          const double tol = o.tolerance * view.bounds.diagonal();
+          std::size_t hits = 0, wrong = 0, depth_errors = 0, tiled = 0;
+          for (int j = 0; j < height; ++j)
+            for (int i = 0; i < width; ++i) {
+              const std::size_t k = std::size_t(j) * width + std::size_t(i);
+              const sphere_truth truth = sphere_hit(ray_origin(view.view, width, height, i, j),
+                                                    ray_direction(view.view, width, height, i, j));
+              tiled += f.beam_level[k] != 0;
+              if (std::abs(truth.distance - 1) < 4 * tol) continue; // grazing rays
+              hits += truth.t.has_value();
+              if (is_hit(f, k) != truth.t.has_value()) {
+                ++wrong;
+                continue;
+              }
+              if (truth.t && std::abs(f.depth[k] - *truth.t) > tol + 1e-6 * *truth.t)
+                ++depth_errors;
             }
-            if (truth.t && std::abs(f.depth[k] - *truth.t) > tol + 1e-6 * *truth.t) ++depth_errors;
-          }
-        CAPTURE(hits, wrong, depth_errors, tiled);
-        // The disc of radius 1 in a 2.5-tall view: about half the pixels.
-        CHECK(hits > std::size_t(width * height / 3));
-        CHECK(wrong == 0);
-        CHECK(depth_errors == 0);
-        CHECK(tiled == 0); // the tile pass serves pinholes only
-      }
+          CAPTURE(hits, wrong, depth_errors, tiled);
+          // The disc of radius 1 in a 2.5-tall view: about half the pixels.
+          CHECK(hits > std::size_t(width * height / 3));
+          CHECK(wrong == 0);
+          CHECK(depth_errors == 0);
+          CHECK((tiled > 0) == beams); // the tile pass serves parallel rays too
+        }
   }
   SECTION("a bad height is refused; 0 is the pinhole") {
     render_options o;

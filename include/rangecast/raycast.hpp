@@ -127,8 +127,7 @@ struct render_options {
   /// Beams: a tile pass clears empty space for whole tiles of rays before
   /// each pixel's own search (same answers, far fewer evaluations); false
   /// casts every ray from its box entry, as the paper does. Views within
-  /// about 2e-6 degrees of 180, and orthographic views, are cast per ray
-  /// either way (beams_serve).
+  /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
   bool beams = true;
   /// A surface with a tape (a parsed expression) runs it shrunk per region:
   /// each min and max decided there replaced by its winner (tape.hpp), per
@@ -636,18 +635,20 @@ inline bool ray_domain_of(const scene& s, const render_options& o, double far,
 /// both at most gamma_3 (far + |b| + |E|) <= gamma_3 (2 far + 2 |b|), with
 /// far the distance from the eye to the farthest corner (far_plane). The
 /// margin is about twenty times that, so a distant eye widens it too.
-inline box clip_box(const scene& s, double far) {
+/// Parallel rays start at origins o, |o| <= |E| + `reach` (the largest |u|
+/// plus the largest |v|), and run t <= far: the same with |b - o_k|, so
+/// reach is added.
+inline box clip_box(const scene& s, double far, double reach = 0) {
   const double corner = glm::length(glm::max(glm::abs(s.bounds.lo), glm::abs(s.bounds.hi)));
-  const double margin = 64 * std::numeric_limits<double>::epsilon() * (far + corner);
+  const double margin = 64 * std::numeric_limits<double>::epsilon() * (far + corner + reach);
   return {s.bounds.lo - margin, s.bounds.hi + margin};
 }
 
-/// Whether the tile pass serves a frame's view: a pinhole's, its pixel
-/// centres' u and v within beam_max_plane_coordinate (beam.hpp); a wider
-/// view is cast per ray, and so is an orthographic one (the tile pass's
-/// chunks and their bounds are a pinhole's frusta).
+/// Whether the tile pass serves a frame's view: an orthographic one always
+/// (its chunks are boxes), a pinhole's with its pixel centres' u and v
+/// within beam_max_plane_coordinate (beam.hpp); a wider view is cast per ray.
 inline bool beams_serve(const image_plane& plane) noexcept {
-  if (plane.ortho) return false;
+  if (plane.ortho) return true;
   const double u = std::max(std::abs(plane.u(0)), std::abs(plane.u(plane.width - 1)));
   const double v = std::max(std::abs(plane.v(0)), std::abs(plane.v(plane.height - 1)));
   return u <= beam_max_plane_coordinate && v <= beam_max_plane_coordinate;
@@ -734,7 +735,7 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
     for (int i = t.i0; i < t.i1; ++i) {
       beam_ray& r = rays[t.index(i, j)];
       r.dir = job.plane.direction(us[i], vs[j]);
-      if (ray_domain_of(job.s, job.o, job.far, job.s.view.eye, r.dir, r.t0, r.t1))
+      if (ray_domain_of(job.s, job.o, job.far, job.plane.origin(i, j), r.dir, r.t0, r.t1))
         set_depths(job.plane, r);
     }
 }
@@ -821,8 +822,8 @@ struct leaf_caster {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
         searches.emplace_back(job, std::size_t(j) * std::size_t(job.o.width) + std::size_t(i),
-                              job.s.view.eye, r.dir, r.shared, r.shared_instructions, counter,
-                              normals_in_packets);
+                              job.plane.origin(i, j), r.dir, r.shared, r.shared_instructions,
+                              counter, normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
@@ -885,7 +886,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
     us[std::size_t(i)] = job.plane.u(i);
   for (int j = 0; j < o.height; ++j)
     vs[std::size_t(j)] = job.plane.v(j);
-  const box cut = clip_box(job.s, job.far);
+  const double reach = job.plane.ortho ? std::abs(job.plane.u(0)) + std::abs(job.plane.v(0)) : 0.0;
+  const box cut = clip_box(job.s, job.far, reach);
   const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
   stats.resize(workers);
   std::vector<std::size_t> tile_evaluations(workers);
@@ -901,13 +903,13 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         const pixel_tile top{i0, j0, std::min(i0 + settings.top, o.width),
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
-        if (o.packets)
+        if (o.packets && !job.plane.ortho) // parallel rays: one direction, per-pixel origins
           tile_rays_in_lanes(job, top, us.data(), vs.data(), rays);
         else
           tile_rays_of(job, top, us.data(), vs.data(), rays);
         const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
-                             job.plane.up, us.data(), vs.data(),
+                             job.plane.up, job.plane.ortho, us.data(), vs.data(),
                              o.domain == ray_domain::box ? &cut : nullptr, o.narrowing, settings,
                              shrink ? &tapes[worker] : nullptr);
         leaf_caster<X, H> cast_leaf{job,

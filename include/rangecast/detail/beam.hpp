@@ -116,6 +116,49 @@ private:
   safe l_, kappa_, per_m_, root_l_; // L, kappa, delta + kappa L, sqrt(L)
 };
 
+/// For parallel rays (an orthographic view): a pixel's ray starts at o,
+/// computed in doubles as E + u R + v U, and runs along dir = F, the same
+/// double vector. A chunk holds the points E + u R + v U + s D, D = F / (F . F)
+/// (s = t (dir . F) is the depth): how far, on each axis, the points a
+/// pixel's search evaluates, o + t dir, can lie from those.
+///  - dir / (dir . F) - F = F (1 / (F . F) - 1): the direction's slack,
+///    from F . F enclosed from the doubles.
+///  - o_k, two products and two sums, lies within gamma_3 (|E_k| + |u| |R_k|
+///    + |v| |U_k|) of E_k + u R_k + v U_k (fused or not): the origin's
+///    slack, twice that, for every pixel with |u| <= max_u and |v| <= max_v.
+class parallel_slack {
+public:
+  parallel_slack(const glm::dvec3& e, const glm::dvec3& f, const glm::dvec3& r,
+                 const glm::dvec3& up) noexcept
+      : e_(e), r_(r), up_(up) {
+    const safe ff = safe(f.x) * f.x + safe(f.y) * f.y + safe(f.z) * f.z;
+    const safe defect = safe(1.0) / ff - 1.0;
+    const double d = std::max(-defect.lower(), defect.upper());
+    for (int k = 0; k < 3; ++k)
+      direction_ = std::max(direction_, (safe(std::abs(f[k])) * d).upper());
+  }
+
+  /// The slack of D, on every axis.
+  double direction() const noexcept { return direction_; }
+  /// The slack of the origins of every pixel with |u| <= max_u, |v| <= max_v.
+  double origin(double max_u, double max_v) const noexcept {
+    const safe unit_roundoff(std::numeric_limits<double>::epsilon() / 2);
+    const safe gamma3 = 3.0 * unit_roundoff / (1.0 - 3.0 * unit_roundoff);
+    double worst = 0;
+    for (int k = 0; k < 3; ++k) {
+      const safe reach = safe(std::abs(e_[k])) + safe(std::abs(max_u)) * std::abs(r_[k]) +
+                         safe(std::abs(max_v)) * std::abs(up_[k]);
+      worst = std::max(worst, (2.0 * gamma3 * reach).upper());
+    }
+    return worst;
+  }
+
+private:
+  using safe = interval<double>;
+  glm::dvec3 e_, r_, up_;
+  double direction_ = 0;
+};
+
 /// A rectangle of pixels [i0, i1) x [j0, j1).
 struct pixel_tile {
   int i0, j0, i1, j1;
@@ -212,12 +255,16 @@ class beam_pass {
   static constexpr bool shrinkable = std::same_as<H, tape_ref>;
 
 public:
-  /// E, F, R, U and each pixel's u, v give the chunks' frame; `clip` the box
-  /// chunks are cut to (IA only; null for the paper's [0, T]).
+  /// E, F, R, U and each pixel's u, v give the chunks' frame: the pinhole's
+  /// frusta P = E + s (F + u R + v U), or with `parallel` (an orthographic
+  /// view, u and v in scene units) the boxes P = E + u R + v U + s F, whose
+  /// width across the rays does not grow with depth. `clip`: the box chunks
+  /// are cut to (IA only; null for the paper's [0, T]).
   beam_pass(const H& h, const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& right,
-            const glm::dvec3& up, const double* u, const double* v, const box* clip, bool narrowing,
-            const beam_settings& settings, tile_tapes* tapes = nullptr)
-      : h_(h), eye_(eye), f_(forward), r_(right), up_(up), slack_(forward, right, up), u_(u), v_(v),
+            const glm::dvec3& up, bool parallel, const double* u, const double* v, const box* clip,
+            bool narrowing, const beam_settings& settings, tile_tapes* tapes = nullptr)
+      : h_(h), eye_(eye), f_(forward), r_(right), up_(up), parallel_(parallel),
+        slack_(forward, right, up), parallel_slack_(eye, forward, right, up), u_(u), v_(v),
         clip_(clip), narrowing_(narrowing), settings_(settings), tapes_(tapes) {}
 
   /// Whether the pass splits (a tape with min and max, with its buffers).
@@ -283,8 +330,10 @@ private:
   /// What every chunk of one tile shares: the directions of its rays,
   /// D = F + u R + v U over the tile's u and v (plus the slack of the
   /// pixels' rounded directions), in B, and for AA the symbols of s, u, v.
+  /// Parallel rays: D = F (plus its slack), and their origins' offsets from
+  /// E, u R + v U (plus theirs).
   struct tile_rays {
-    B d[3];
+    B d[3], offset[3];
     interval<double> u, v;
     double slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
     symbol es{}, eu{}, ev{};
@@ -310,9 +359,15 @@ private:
     return active > 0;
   }
 
-  /// The tile's width across its rays per unit depth.
+  /// The tile's width across its rays per unit depth (parallel rays: at
+  /// every depth).
   double across(const pixel_tile& t) const {
     return std::max(u_[t.i1 - 1] - u_[t.i0], v_[t.j0] - v_[t.j1 - 1]);
+  }
+  /// The depth step below which the tile stalls at `depth`: `stall` times
+  /// its width there (see beam_settings), or a trillionth of s_end.
+  double stall_step(double width, double depth, double s_end) const {
+    return std::max(settings_.stall * width * (parallel_ ? 1.0 : depth), 1e-12 * std::abs(s_end));
   }
 
   /// What the pass has cost so far.
@@ -496,8 +551,7 @@ private:
         p.h = {&into, h_.pieces};
       }
       const double m = std::midpoint(lo, hi);
-      const double stall = std::max(settings_.stall * width * lo, 1e-12 * std::abs(s_b));
-      if (hi - lo < stall || !(lo < m && m < hi)) {
+      if (hi - lo < stall_step(width, lo, s_b) || !(lo < m && m < hi)) {
         ++spent;
         return tile_piece{lo, hi, p.h, level, depth};
       }
@@ -515,15 +569,11 @@ private:
   /// own stall step, so that it neither wastes halvings nor overshoots).
   double advance(const pixel_tile& t, const tile_rays& rays, double s, double s_end, double& reach,
                  double& step) {
-    // The tile's width across its rays per unit depth.
-    const double across = std::max(u_[t.i1 - 1] - u_[t.i0], v_[t.j0] - v_[t.j1 - 1]);
-    const auto stall_step = [&](double depth) {
-      return std::max(settings_.stall * across * depth, 1e-12 * std::abs(s_end));
-    };
-    if (step < 0) step = std::max(4 * stall_step(s), (s_end - s) / 4);
-    step = std::max(step, 2 * stall_step(s));
+    const double width = across(t);
+    if (step < 0) step = std::max(4 * stall_step(width, s, s_end), (s_end - s) / 4);
+    step = std::max(step, 2 * stall_step(width, s, s_end));
     for (std::size_t n = 0; s < s_end && n < settings_.budget; ++n) {
-      if (step < stall_step(s)) break;
+      if (step < stall_step(width, s, s_end)) break;
       double lo = s, narrowed_hi = std::min(s + step, s_end);
       const double hi = narrowed_hi;
       ++evaluations_;
@@ -636,11 +686,20 @@ private:
     r.v = safe(v_[t.j1 - 1], v_[t.j0]);
     // The pixels' unit directions, divided by their forward parts, lie this
     // close to F + u R + v U: the rounding of forming and normalizing them.
-    r.slack = slack_(std::max(-r.u.lower(), r.u.upper()), std::max(-r.v.lower(), r.v.upper()));
+    const double max_u = std::max(-r.u.lower(), r.u.upper()),
+                 max_v = std::max(-r.v.lower(), r.v.upper());
+    r.slack = parallel_ ? parallel_slack_.direction() : slack_(max_u, max_v);
+    const double origin_slack = parallel_ ? parallel_slack_.origin(max_u, max_v) : 0.0;
     if constexpr (interval_number<B>) {
       const B bu(r.u.lower(), r.u.upper()), bv(r.v.lower(), r.v.upper()), margin(-r.slack, r.slack);
-      for (int a = 0; a < 3; ++a)
-        r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + margin;
+      for (int a = 0; a < 3; ++a) {
+        if (parallel_) {
+          r.d[a] = f_[a] + margin;
+          r.offset[a] = bu * r_[a] + bv * up_[a] + B(-origin_slack, origin_slack);
+        } else {
+          r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + margin;
+        }
+      }
     } else {
       using I = typename B::interval_type;
       r.es = input_symbol<B>(0), r.eu = input_symbol<B>(1), r.ev = input_symbol<B>(2);
@@ -654,8 +713,14 @@ private:
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-      for (int a = 0; a < 3; ++a)
-        r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + B(I(-r.slack, r.slack));
+      for (int a = 0; a < 3; ++a) {
+        if (parallel_) {
+          r.d[a] = f_[a] + B(I(-r.slack, r.slack));
+          r.offset[a] = bu * r_[a] + bv * up_[a] + B(I(-origin_slack, origin_slack));
+        } else {
+          r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + B(I(-r.slack, r.slack));
+        }
+      }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
@@ -670,7 +735,7 @@ private:
     if constexpr (interval_number<B>) {
       const B bs(s0, s1);
       for (int a = 0; a < 3; ++a) {
-        p[a] = eye_[a] + bs * r.d[a];
+        p[a] = parallel_ ? eye_[a] + r.offset[a] + bs * r.d[a] : eye_[a] + bs * r.d[a];
         // The rays search inside the box only: the chunk outside it is not theirs.
         if (clip_) p[a] = intersect(p[a], B(clip_->lo[a], clip_->hi[a]));
         if (p[a].is_empty()) return std::nullopt;
@@ -679,7 +744,7 @@ private:
       const auto [sc, sr] = center_radius(s0, s1);
       const B bs(sc, sr, r.es);
       for (int a = 0; a < 3; ++a)
-        p[a] = eye_[a] + bs * r.d[a];
+        p[a] = parallel_ ? eye_[a] + r.offset[a] + bs * r.d[a] : eye_[a] + bs * r.d[a];
     }
     return p;
   }
@@ -704,10 +769,16 @@ private:
         // AA turns an overflow anywhere into "entire": IA gets a second say.
         using P = interval<double, typename B::rounding_type>;
         P q[3];
+        const P pu(r.u.lower(), r.u.upper()), pv(r.v.lower(), r.v.upper()), ps(s0, s1),
+            margin(-r.slack, r.slack);
+        const double origin_slack = parallel_
+                                        ? parallel_slack_.origin(std::max(-pu.lower(), pu.upper()),
+                                                                 std::max(-pv.lower(), pv.upper()))
+                                        : 0.0;
         for (int a = 0; a < 3; ++a)
-          q[a] =
-              eye_[a] + P(s0, s1) * (f_[a] + P(r.u.lower(), r.u.upper()) * r_[a] +
-                                     P(r.v.lower(), r.v.upper()) * up_[a] + P(-r.slack, r.slack));
+          q[a] = parallel_ ? eye_[a] + pu * r_[a] + pv * up_[a] + P(-origin_slack, origin_slack) +
+                                 ps * (f_[a] + margin)
+                           : eye_[a] + ps * (f_[a] + pu * r_[a] + pv * up_[a] + margin);
         return contains(eval(q[0], q[1], q[2]), 0.0) ? chunk::maybe : chunk::empty;
       }
       if (narrowing_) {
@@ -724,7 +795,9 @@ private:
 
   const H& h_;
   glm::dvec3 eye_, f_, r_, up_;
+  bool parallel_;
   direction_slack slack_;
+  parallel_slack parallel_slack_;
   const double* u_;
   const double* v_;
   const box* clip_;
