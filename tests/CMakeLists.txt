@@ -50,6 +50,7 @@ set(rangecast_test_files
   raycast_beam_views_test    3
   raycast_shrink_test        4
   raycast_packets_test       6
+  raycast_options_test       4
   stability_rays_test        1
   stability_domain_test      1
   stability_degenerate_test  1

@@ -31,6 +31,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -108,9 +109,28 @@ decltype(auto) with_arithmetic(arithmetic a, rounding_mode r, F&& f) {
   return with_arithmetic<rounding::outward>(a, std::forward<F>(f));
 }
 
+/// The tile pass's settings (beam.hpp: what each does, and how the
+/// defaults were chosen). render() refuses values outside: top in [1, 1024],
+/// smallest in [1, top], stall in (0, 1e6], budget in [1, 1e6].
+using beam_settings = detail::beam_settings;
+
+/// A rectangle of a frame's pixels: columns [x0, x1), rows [y0, y1).
+struct pixel_rect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const noexcept { return x1 - x0; }
+  int height() const noexcept { return y1 - y0; }
+};
+
 struct render_options {
   int width = 512;
   int height = 512;
+  /// Only these pixels of the width x height frame: the frame returned is
+  /// the region's size, its pixels the full frame's, bit for bit (the tile
+  /// pass runs the tiles the region cuts whole, as the full frame does).
+  /// For progressive display, or a frame split across processes. Its
+  /// totals count the region's pixels; stats and beam_evaluations the work
+  /// done, which includes the rest of those tiles. nullopt: the whole frame.
+  std::optional<pixel_rect> region{};
   /// render(h, s, o) only; render<X> uses X. Reduced AA: as few evaluations as
   /// full AA on every Table 1 surface (bench/tables, Table 3), and faster.
   arithmetic arith = arithmetic::raa;
@@ -129,6 +149,7 @@ struct render_options {
   /// casts every ray from its box entry, as the paper does. Views within
   /// about 2e-6 degrees of 180 are cast per ray either way (beams_serve).
   bool beams = true;
+  beam_settings beam{}; ///< how the tile pass splits and stalls (see beam_settings)
   /// A surface with a tape (a parsed expression) runs it shrunk per region:
   /// each min and max decided there replaced by its winner (tape.hpp), per
   /// chunk of the tile pass (which then cuts its depths in halves, each
@@ -145,6 +166,12 @@ struct render_options {
   /// Called on the calling thread with (work done, work in all), now and
   /// then: rows or tiles, 64-bit (a large image has more than 2^31 tiles).
   detail::progress_callback progress{};
+  /// A stop requested here (from any thread) ends the render early: no row
+  /// or tile starts after it, the running ones finish, and render returns
+  /// the frame so far with totals.cancelled set. Rows and tiles start in
+  /// order (rows top down, tiles row by row), so what was rendered is a
+  /// prefix of them; the pixels not reached are misses.
+  std::stop_token cancel{};
 };
 
 /// What the search found for a pixel.
@@ -176,7 +203,8 @@ struct render_totals {
   /// Tape instructions run, every evaluation's (a surface with a tape, such
   /// as a parsed expression; 0 for any other).
   std::size_t instructions = 0;
-  double seconds = 0; ///< wall time of the render
+  bool cancelled = false; ///< stopped early by render_options::cancel: part of the frame is blank
+  double seconds = 0;     ///< wall time of the render
   /// Every inclusion evaluated: the rays' (F and G) and the tiles'.
   std::size_t inclusion_evaluations() const noexcept {
     return stats.inclusion_evaluations() + beam_evaluations;
@@ -392,6 +420,20 @@ inline void check(const render_options& o) {
     throw std::invalid_argument(
         "render: tolerance must be in (0, 1) (relative to the box diagonal), got " +
         std::to_string(o.tolerance));
+  if (const auto& r = o.region; r && !(0 <= r->x0 && r->x0 < r->x1 && r->x1 <= o.width &&
+                                       0 <= r->y0 && r->y0 < r->y1 && r->y1 <= o.height))
+    throw std::invalid_argument("render: the region [" + std::to_string(r->x0) + ", " +
+                                std::to_string(r->x1) + ") x [" + std::to_string(r->y0) + ", " +
+                                std::to_string(r->y1) + ") must be a non-empty part of the " +
+                                std::to_string(o.width) + "x" + std::to_string(o.height) +
+                                " frame");
+  const beam_settings& b = o.beam;
+  if (!(1 <= b.top && b.top <= 1024 && 1 <= b.smallest && b.smallest <= b.top && b.stall > 0 &&
+        b.stall <= 1e6 && 1 <= b.budget && b.budget <= 1000000))
+    throw std::invalid_argument("render: beam settings out of range: top " + std::to_string(b.top) +
+                                " (1..1024), " + "smallest " + std::to_string(b.smallest) +
+                                " (1..top), stall " + std::to_string(b.stall) +
+                                " ((0, 1e6]), budget " + std::to_string(b.budget) + " (1..1e6)");
 }
 
 inline void check(const scene& s) {
@@ -491,7 +533,15 @@ struct frame_job {
   root_options ro;
   double far;
   image_plane plane;
+  /// The pixels `out` holds: the frame's, the region's, or with beams the
+  /// region's tiles.
+  pixel_rect held;
   glm::dvec3 to_light = glm::normalize(s.sun.direction);
+
+  /// Where pixel (i, j) of the full frame is in `out`.
+  std::size_t index(int i, int j) const noexcept {
+    return std::size_t(j - held.y0) * std::size_t(held.width()) + std::size_t(i - held.x0);
+  }
 };
 
 /// Both passes' last step for one pixel: its own search, part of its ray
@@ -679,34 +729,67 @@ const std::size_t* counter_of(const H& h) {
     return nullptr;
 }
 
+/// Region r widened to the tile pass's top tiles it cuts, within the frame.
+inline pixel_rect whole_tiles(const pixel_rect& r, const render_options& o) {
+  const int top = o.beam.top;
+  return {r.x0 / top * top, r.y0 / top * top, std::min(o.width, (r.x1 + top - 1) / top * top),
+          std::min(o.height, (r.y1 + top - 1) / top * top)};
+}
+
+/// Cuts f, holding the pixels `held`, down to `wanted` (inside held).
+inline void crop(frame& f, const pixel_rect& held, const pixel_rect& wanted) {
+  const auto cut = [&](auto& plane) {
+    std::remove_reference_t<decltype(plane)> part;
+    part.reserve(std::size_t(wanted.width()) * std::size_t(wanted.height()));
+    for (int j = wanted.y0; j < wanted.y1; ++j) {
+      const auto row =
+          plane.begin() + std::ptrdiff_t(std::size_t(j - held.y0) * std::size_t(held.width()) +
+                                         std::size_t(wanted.x0 - held.x0));
+      part.insert(part.end(), row, row + wanted.width());
+    }
+    plane = std::move(part);
+  };
+  cut(f.color);
+  cut(f.depth);
+  cut(f.cost);
+  cut(f.instructions);
+  cut(f.status);
+  cut(f.singular);
+  cut(f.beam_level);
+  f.width = wanted.width();
+  f.height = wanted.height();
+}
+
 /// Without beams: rows go to whichever thread is free, each worker keeping
 /// its own counts; every ray is searched from its box entry.
 template <class X, class H>
 void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool shrink) {
   const render_options& o = job.o;
-  const unsigned workers = worker_count(std::size_t(o.height), o.threads);
+  const pixel_rect& held = job.held;
+  const std::size_t rows = std::size_t(held.height());
+  const unsigned workers = worker_count(rows, o.threads);
   stats.resize(workers);
   std::vector<tape_pieces> pieces = pieces_for(workers, shrink);
-  parallel_for(
-      std::size_t(o.height), o.threads,
+  const bool complete = parallel_for(
+      rows, o.threads,
       [&](std::size_t row, unsigned worker) {
         // A reference: for a tape a temporary ref, for any other h h itself,
         // not a copy per row.
         const H& surface = with_pieces(h, &pieces[worker]);
         const std::size_t* counter = counter_of(surface);
-        const int j = int(row);
-        for (int i = 0; i < o.width; ++i) {
+        const int j = held.y0 + int(row);
+        for (int i = held.x0; i < held.x1; ++i) {
           const glm::dvec3 dir = job.plane.direction(i, j);
           double t0, t1;
           const glm::dvec3 origin = job.plane.origin(i, j);
           if (!ray_domain_of(job.s, o, job.far, origin, dir, t0, t1)) continue;
-          pixel_search<X, H> pixel(job, std::size_t(j) * std::size_t(o.width) + std::size_t(i),
-                                   origin, dir, 0.0, 0.0, counter);
+          pixel_search<X, H> pixel(job, job.index(i, j), origin, dir, 0.0, 0.0, counter);
           pixel.search(surface, t0, t1);
           pixel.finish(stats[worker]);
         }
       },
-      o.progress);
+      o.progress, o.cancel);
+  job.out.totals.cancelled = !complete;
   for (const tape_pieces& p : pieces)
     job.out.totals.instructions += p.instructions;
 }
@@ -821,9 +904,8 @@ struct leaf_caster {
       for (int i = t.i0; i < t.i1; ++i) {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
-        searches.emplace_back(job, std::size_t(j) * std::size_t(job.o.width) + std::size_t(i),
-                              job.plane.origin(i, j), r.dir, r.shared, r.shared_instructions,
-                              counter, normals_in_packets);
+        searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared,
+                              r.shared_instructions, counter, normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
@@ -877,10 +959,12 @@ struct leaf_caster {
 template <class X, class H>
 void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool shrink) {
   const render_options& o = job.o;
-  const beam_settings settings;
-  // 64-bit: at the largest sides, 2^16 x 2^16 tiles of 16 x 16.
-  const std::size_t tiles_x = std::size_t((o.width + settings.top - 1) / settings.top),
-                    tiles_y = std::size_t((o.height + settings.top - 1) / settings.top);
+  const beam_settings& settings = o.beam;
+  // The tiles of the pixels held (whole tiles: held_pixels). 64-bit: at the
+  // largest sides, 2^16 x 2^16 tiles of 16 x 16.
+  const int tx0 = job.held.x0 / settings.top, ty0 = job.held.y0 / settings.top;
+  const std::size_t tiles_x = std::size_t((job.held.x1 - 1) / settings.top + 1 - tx0),
+                    tiles_y = std::size_t((job.held.y1 - 1) / settings.top + 1 - ty0);
   std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
   for (int i = 0; i < o.width; ++i)
     us[std::size_t(i)] = job.plane.u(i);
@@ -896,10 +980,11 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   std::vector<tape_pieces> pieces = pieces_for(workers, shrink);
   std::vector<std::vector<pixel_search<X, H>>> searches(workers);
   using B = beam_number_t<X>;
-  parallel_for(
+  const bool complete = parallel_for(
       tiles_x * tiles_y, o.threads,
       [&](std::size_t item, unsigned worker) {
-        const int i0 = int(item % tiles_x) * settings.top, j0 = int(item / tiles_x) * settings.top;
+        const int i0 = (tx0 + int(item % tiles_x)) * settings.top,
+                  j0 = (ty0 + int(item / tiles_x)) * settings.top;
         const pixel_tile top{i0, j0, std::min(i0 + settings.top, o.width),
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
@@ -922,10 +1007,10 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
-            job.out.beam_level[std::size_t(j) * std::size_t(o.width) + std::size_t(i)] =
-                cast_leaf.ray(i, j).level;
+            job.out.beam_level[job.index(i, j)] = cast_leaf.ray(i, j).level;
       },
-      o.progress);
+      o.progress, o.cancel);
+  job.out.totals.cancelled = !complete;
   for (const std::size_t e : tile_evaluations)
     job.out.totals.beam_evaluations += e;
   for (const tape_pieces& p : pieces)
@@ -937,22 +1022,27 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   check(o);
   check(s);
   const auto start = std::chrono::steady_clock::now();
-  frame out = blank_frame(s, o.width, o.height);
-  frame_job job{
-      s, o, out, search_options(s, o), far_plane(s), image_plane(s.view, o.width, o.height)};
+  const image_plane plane(s.view, o.width, o.height);
+  const bool tiles = o.beams && beams_serve(plane);
+  const pixel_rect wanted = o.region.value_or(pixel_rect{0, 0, o.width, o.height});
+  const pixel_rect held = tiles ? whole_tiles(wanted, o) : wanted;
+  frame out = blank_frame(s, held.width(), held.height());
+  frame_job job{s, o, out, search_options(s, o), far_plane(s), plane, held};
   std::vector<root_stats> stats;
   // A surface with a tape is cast through a reference to it, so that its
   // tape shrunk per tile is the same type: one ray caster either way.
   const auto cast = [&](const auto& surface, bool shrink) {
-    if (!o.beams || !beams_serve(job.plane))
-      cast_rows<X>(surface, job, stats, shrink);
-    else
+    if (tiles)
       cast_tiles<X>(surface, job, stats, shrink);
+    else
+      cast_rows<X>(surface, job, stats, shrink);
   };
   if constexpr (tape_surface<H>)
     cast(tape_ref{&h.as_tape()}, o.shrink_tapes);
   else
     cast(h, false);
+  if (held.x0 != wanted.x0 || held.y0 != wanted.y0 || held.x1 != wanted.x1 || held.y1 != wanted.y1)
+    crop(out, held, wanted);
   sum_up(out, stats);
   out.totals.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

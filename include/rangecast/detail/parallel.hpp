@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <stop_token>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -31,17 +32,20 @@ using progress_callback = std::function<void(std::size_t, std::size_t)>;
 /// no lock. The calling thread works too and, if progress is set, calls
 /// progress(items done, count) after each of its items and once at the end.
 /// If the system refuses a thread, fewer run (the result is the same). The
-/// first exception of any body stops the others and is rethrown here.
+/// first exception of any body stops the others and is rethrown here. Once
+/// `stop` is requested no item starts (those running finish): false if
+/// some item did not run, and then the items that ran are those below the
+/// first that did not (items are handed out in order).
 template <class Body>
-void parallel_for(std::size_t count, unsigned threads, Body&& body,
-                  const progress_callback& progress = {}) {
+bool parallel_for(std::size_t count, unsigned threads, Body&& body,
+                  const progress_callback& progress = {}, std::stop_token stop = {}) {
   const unsigned workers = worker_count(count, threads);
   std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&](unsigned worker, bool reports) {
     try {
-      for (std::size_t item; (item = next.fetch_add(1)) < count;) {
+      for (std::size_t item; !stop.stop_requested() && (item = next.fetch_add(1)) < count;) {
         body(item, worker);
         const std::size_t finished = ++done;
         if (reports) progress(finished, count);
@@ -62,7 +66,9 @@ void parallel_for(std::size_t count, unsigned threads, Body&& body,
   for (auto& t : pool)
     t.join();
   if (failure) std::rethrow_exception(failure);
-  if (progress) progress(count, count);
+  const bool complete = done == count;
+  if (progress && complete) progress(count, count);
+  return complete;
 }
 
 } // namespace rangecast::detail
