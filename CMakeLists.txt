@@ -1,5 +1,12 @@
 cmake_minimum_required(VERSION 3.20)
-project(rangecast VERSION 0.1.0
+# The version is include/rangecast/version.hpp's, for programs and the package alike.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/rangecast/version.hpp rangecast_version_line
+  REGEX "^#define RANGECAST_VERSION \"[0-9]+\\.[0-9]+\\.[0-9]+\"$")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" rangecast_version "${rangecast_version_line}")
+if(NOT rangecast_version)
+  message(FATAL_ERROR "include/rangecast/version.hpp: no RANGECAST_VERSION \"x.y.z\" line")
+endif()
+project(rangecast VERSION ${rangecast_version}
   DESCRIPTION "Interval and affine arithmetic, root finders and a ray caster for implicit surfaces"
   LANGUAGES CXX)
 

@@ -93,6 +93,9 @@ foreach(i RANGE 0 ${last} 2)
 endforeach()
 
 add_executable(rangecast_tests ${rangecast_test_sources})
+# headers_test checks version.hpp against the version the build read from it.
+target_compile_definitions(rangecast_tests PRIVATE
+  "RANGECAST_PACKAGE_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(rangecast_tests PRIVATE rangecast::raycast rangecast_warnings Threads::Threads
   Boost::headers)
 # The catalog and beam tests render with the renderer's own ray casters.

@@ -19,6 +19,7 @@
 
 #include <rangecast/rangecast.hpp>
 
+#include <string>
 #include <type_traits>
 
 using namespace rangecast;
@@ -96,4 +97,11 @@ TEST_CASE("with_arithmetic turns the run-time choice into the type it names", "[
   };
   CHECK(with_arithmetic(arithmetic::aa, rounding_mode::outward, rounds_outward));
   CHECK_FALSE(with_arithmetic(arithmetic::ia, rounding_mode::none, rounds_outward));
+}
+
+TEST_CASE("the version in the header is the package's", "[headers][version]") {
+  CHECK(std::string(RANGECAST_VERSION) == RANGECAST_PACKAGE_VERSION);
+  CHECK(std::string(RANGECAST_VERSION) == std::to_string(RANGECAST_VERSION_MAJOR) + "." +
+                                              std::to_string(RANGECAST_VERSION_MINOR) + "." +
+                                              std::to_string(RANGECAST_VERSION_PATCH));
 }

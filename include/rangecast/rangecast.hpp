@@ -11,6 +11,8 @@
 //   scene.hpp raycast.hpp              box, camera, light; render()
 //   surfaces.hpp                       the paper's Table 1
 //   io.hpp                             operator<< for the number types
+//   packet.hpp                         packet<X, N>: N values, one operation for all
+//   version.hpp                        RANGECAST_VERSION
 #pragma once
 
 #include "affine.hpp"
@@ -18,6 +20,7 @@
 #include "expression.hpp"
 #include "interval.hpp"
 #include "io.hpp"
+#include "packet.hpp"
 #include "raycast.hpp"
 #include "record.hpp"
 #include "reduced_affine.hpp"
@@ -27,3 +30,4 @@
 #include "scene.hpp"
 #include "surfaces.hpp"
 #include "tape.hpp"
+#include "version.hpp"

@@ -6,6 +6,8 @@
 #include <rangecast/expression.hpp>
 #include <rangecast/io.hpp>
 #include <rangecast/roots.hpp>
+#include <rangecast/version.hpp>
+#include <string>
 
 int main() {
   using namespace rangecast;
@@ -25,5 +27,12 @@ int main() {
   const bool ok = contains(ia, interval<>(1.0, 9.0)) && width(aa) < width(ia) && r.root &&
                   std::abs(r.root->t - std::sqrt(2.0)) < 1e-6 && s.root &&
                   std::abs(s.root->t - 1) < 1e-6;
+#ifdef CONSUMER_FOUND_VERSION
+  if (std::string(CONSUMER_FOUND_VERSION) != RANGECAST_VERSION) {
+    std::cout << "find_package found " << CONSUMER_FOUND_VERSION << ", the headers say "
+              << RANGECAST_VERSION << '\n';
+    return 1;
+  }
+#endif
   return ok ? 0 : 1;
 }
