@@ -56,6 +56,7 @@ struct settings {
   bool quiet = false, dry_run = false;
   std::string equation, box, eye, target; // --equation (or --model as @FILE) and its view
   bool model = false;                     // the equation came from --model
+  bool custom = false;                    // --equation or --model, not a Table 1 surface
   cost_measure heatmap_of = cost_measure::evaluations;
   double fov = examples::default_fov;
   double ortho = 0; ///< --ortho: an orthographic view this tall; 0: the pinhole
@@ -406,90 +407,96 @@ int run_equation(settings& s, double bytes) {
   return 0;
 }
 
-int run(int argc, char** argv) {
-  settings s;
-  const auto names = surface_names();
-  std::vector<std::string> surface_choices = names;
-  surface_choices.push_back("all");
-  const std::map<std::string, arithmetic> arithmetics{
+/// The command line's help after the options: the equation syntax, the
+/// defaults chosen, examples.
+const char* const help_footer =
+    "Equations: x, y, z, numbers (2, .5, 1e-3), pi, e, + - * / and ^ with a constant integer\n"
+    "exponent, parentheses, sqr sqrt exp log sin cos abs min max pow(a, n); 4x^2, 2(x + y),\n"
+    "(x + 1)(x - 1) and xyz multiply. Statements name shared parts before h, ended by ; or a\n"
+    "line break: \"r = x^2 + y^2; max(r + z^2 - 1, 0.25 - r)\"; # starts a comment. Without\n"
+    "--box, a search along rays from the origin picks a cube around the sign changes of the\n"
+    "equation it finds (out to 100), or takes [-2, 2]^3. Without --eye, the camera looks from\n"
+    "the Table 1 views' direction (from +x, -y, +z) at --target (default: the box's centre),\n"
+    "just far enough to see the whole box.\n"
+    "\n"
+    "Examples:\n"
+    "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
+    "  rangecast-render --list                 the catalog with its equations\n"
+    "  rangecast-render -s torus -a ia -o torus.png --heatmap torus-cost.png\n"
+    "  rangecast-render -s mitchell -a aa --method hybrid-brent --size 1024 -o m.exr --depth "
+    "m-depth.exr\n"
+    "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
+    "  rangecast-render --equation \"x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3\" -o quartic.png\n"
+    "  rangecast-render --equation \"sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)\" --box -3,3\n"
+    "  rangecast-render --model models/colonnade.vm --box -1,1   a model file\n"
+    "\n"
+    "The defaults are the fastest configuration that proves its hits: reduced\n"
+    "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
+    "rays, then each pixel's search starts where its tile stopped), pure\n"
+    "bisection with the parallelogram narrowing, verification and outward\n"
+    "rounding on.";
+
+/// The options as typed, before apply() turns them into settings.
+struct command_line {
+  std::map<std::string, arithmetic> arithmetics{
       {"ia", arithmetic::ia}, {"aa", arithmetic::aa}, {"raa", arithmetic::raa}};
   std::map<std::string, root_method> methods;
-  for (const root_method m : {root_method::pure, root_method::hybrid_bisection,
-                              root_method::hybrid_brent, root_method::hybrid_newton})
-    methods.emplace(to_string(m), m);
-  const std::map<std::string, rounding_mode> roundings{{"outward", rounding_mode::outward},
-                                                       {"none", rounding_mode::none}};
-  const std::map<std::string, ray_domain> domains{{"box", ray_domain::box},
-                                                  {"far", ray_domain::far_plane}};
-
-  CLI::App app{"Ray casts implicit surfaces h(x,y,z) = 0 with interval and affine arithmetic\n"
-               "(the surfaces of de Cusatis, de Figueiredo and Gattass, Table 1).",
-               "rangecast-render"};
-  app.footer(
-      "Equations: x, y, z, numbers (2, .5, 1e-3), pi, e, + - * / and ^ with a constant integer\n"
-      "exponent, parentheses, sqr sqrt exp log sin cos abs min max pow(a, n); 4x^2, 2(x + y),\n"
-      "(x + 1)(x - 1) and xyz multiply. Statements name shared parts before h, ended by ; or a\n"
-      "line break: \"r = x^2 + y^2; max(r + z^2 - 1, 0.25 - r)\"; # starts a comment. Without\n"
-      "--box, a search along rays from the origin picks a cube around the sign changes of the\n"
-      "equation it finds (out to 100), or takes [-2, 2]^3. Without --eye, the camera looks from\n"
-      "the Table 1 views' direction (from +x, -y, +z) at --target (default: the box's centre),\n"
-      "just far enough to see the whole box.\n"
-      "\n"
-      "Examples:\n"
-      "  rangecast-render                        all nine surfaces, 512x512, into out/\n"
-      "  rangecast-render --list                 the catalog with its equations\n"
-      "  rangecast-render -s torus -a ia -o torus.png --heatmap torus-cost.png\n"
-      "  rangecast-render -s mitchell -a aa --method hybrid-brent --size 1024 -o m.exr --depth "
-      "m-depth.exr\n"
-      "  rangecast-render -a aa --no-narrowing --no-beams   the paper's AA' for every surface\n"
-      "  rangecast-render --equation \"x^4 + y^4 + z^4 - (x^2 + y^2 + z^2) + 0.3\" -o quartic.png\n"
-      "  rangecast-render --equation \"sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)\" --box -3,3\n"
-      "  rangecast-render --model models/colonnade.vm --box -1,1   a model file\n"
-      "\n"
-      "The defaults are the fastest configuration that proves its hits: reduced\n"
-      "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
-      "rays, then each pixel's search starts where its tile stopped), pure\n"
-      "bisection with the parallelogram narrowing, verification and outward\n"
-      "rounding on.");
+  std::map<std::string, rounding_mode> roundings{{"outward", rounding_mode::outward},
+                                                 {"none", rounding_mode::none}};
+  std::map<std::string, ray_domain> domains{{"box", ray_domain::box},
+                                            {"far", ray_domain::far_plane}};
   bool list = false, no_narrowing = false, no_beams = false, no_shrink = false, no_packets = false;
-  std::string arith = to_string(s.render.arith), method = "pure", rounding = "outward",
-              domain = "box";
-  double tolerance = s.render.tolerance;
-  app.add_flag("--list", list,
+  std::string arith, method = "pure", rounding = "outward", domain = "box", model;
+  std::string heatmap_of = "evaluations";
+  double tolerance = 0;
+  CLI::Option *surface = nullptr, *equation = nullptr, *model_file = nullptr, *out_dir = nullptr;
+  /// --box, --eye, --target, --fov and --ortho: for --equation or --model.
+  std::vector<CLI::Option*> view;
+
+  command_line() {
+    for (const root_method m : {root_method::pure, root_method::hybrid_bisection,
+                                root_method::hybrid_brent, root_method::hybrid_newton})
+      methods.emplace(to_string(m), m);
+  }
+};
+
+/// What is rendered: a Table 1 surface, an equation or a model, and its view.
+void add_subject_options(CLI::App& app, settings& s, command_line& c) {
+  std::vector<std::string> surface_choices = surface_names();
+  surface_choices.push_back("all");
+  app.add_flag("--list", c.list,
                "Print the surfaces and their equations (each one an --equation), then exit");
-  auto* surface_option = app.add_option("-s,--surface", s.surface, "Surface name, or all")
-                             ->check(CLI::IsMember(surface_choices))
-                             ->capture_default_str();
-  auto* equation_option =
+  c.surface = app.add_option("-s,--surface", s.surface, "Surface name, or all")
+                  ->check(CLI::IsMember(surface_choices))
+                  ->capture_default_str();
+  c.equation =
       app.add_option("--equation", s.equation,
                      "Render h(x, y, z) = 0 for this equation (syntax below), or @FILE for the "
                      "model in FILE (Fidget's .vm format if it ends in .vm), instead of a Table "
                      "1 surface")
-          ->excludes(surface_option);
-  std::string model;
-  auto* model_option =
-      app.add_option("--model", model,
+          ->excludes(c.surface);
+  c.model_file =
+      app.add_option("--model", c.model,
                      "Render the model in FILE: Fidget's .vm format if its name ends in .vm, "
                      "else the equation syntax (the same as --equation @FILE)")
-          ->excludes(surface_option)
-          ->excludes(equation_option);
-  // --box, --eye, --target and --fov go with --equation or --model: checked
+          ->excludes(c.surface)
+          ->excludes(c.equation);
+  // --box, --eye, --target, --fov and --ortho go with --equation or --model: checked
   // after parsing, since CLI11's needs() takes one option, not either.
-  std::vector<CLI::Option*> view_options;
-  view_options.push_back(
+  c.view.push_back(
       app.add_option("--box", s.box,
                      "The box for --equation: lo,hi (the cube [lo, hi]^3) or x0,y0,z0,x1,y1,z1 "
                      "(default below)"));
-  view_options.push_back(app.add_option(
-      "--eye", s.eye, "The camera's position for --equation: x,y,z (default below)"));
-  view_options.push_back(app.add_option(
+  c.view.push_back(app.add_option("--eye", s.eye,
+                                  "The camera's position for --equation: x,y,z (default below)"));
+  c.view.push_back(app.add_option(
       "--target", s.target,
       "The point the camera looks at for --equation: x,y,z (default: the box's centre)"));
   CLI::Option* fov_option =
       app.add_option("--fov", s.fov, "The vertical field of view for --equation, in degrees")
           ->capture_default_str();
-  view_options.push_back(fov_option);
-  view_options.push_back(
+  c.view.push_back(fov_option);
+  c.view.push_back(
       app.add_option("--ortho", s.ortho,
                      "An orthographic view for --equation, this tall in scene units (the width "
                      "follows the image), instead of the pinhole: parallel rays from the plane "
@@ -503,44 +510,52 @@ int run(int argc, char** argv) {
               },
               "HEIGHT > 0"))
           ->excludes(fov_option));
-  app.add_option("-a,--arithmetic", arith, "ia (interval), aa (affine), raa (reduced affine)")
-      ->check(CLI::IsMember(arithmetics))
+}
+
+/// How it is rendered: arithmetic, method, switches, size, tolerance.
+void add_search_options(CLI::App& app, settings& s, command_line& c) {
+  app.add_option("-a,--arithmetic", c.arith, "ia (interval), aa (affine), raa (reduced affine)")
+      ->check(CLI::IsMember(c.arithmetics))
       ->capture_default_str();
-  app.add_option("-m,--method", method,
+  app.add_option("-m,--method", c.method,
                  "pure (interval bisection), or a hybrid: derivative test, then classical "
                  "bisection, Brent's method or interval Newton")
-      ->check(CLI::IsMember(methods))
+      ->check(CLI::IsMember(c.methods))
       ->capture_default_str();
-  app.add_flag("--no-narrowing", no_narrowing,
+  app.add_flag("--no-narrowing", c.no_narrowing,
                "AA without the parallelogram narrowing (the paper's AA')");
-  app.add_flag("--no-beams", no_beams,
+  app.add_flag("--no-beams", c.no_beams,
                "No tile pass: every ray searched from its box entry, as in the paper");
-  app.add_flag("--no-shrink", no_shrink,
+  app.add_flag("--no-shrink", c.no_shrink,
                "Equations and models: run the whole tape everywhere, not the tape shrunk to "
                "each tile and piece of a search (the same roots; for comparison)");
-  app.add_flag("--no-packets", no_packets,
+  app.add_flag("--no-packets", c.no_packets,
                "One pixel at a time: no rays of a tile row or normals of a tape's hits computed "
                "together (the same image, bit for bit; for comparison)");
   app.add_option("--size", s.size, "Image size: N or WxH")->capture_default_str();
-  app.add_option("-t,--tolerance", tolerance,
+  app.add_option("-t,--tolerance", c.tolerance,
                  "Root tolerance, relative to the surface's box diagonal")
       ->capture_default_str();
-  app.add_option("--rounding", rounding, "outward (enclosures hold) or none (the paper's setting)")
-      ->check(CLI::IsMember(roundings))
+  app.add_option("--rounding", c.rounding,
+                 "outward (enclosures hold) or none (the paper's setting)")
+      ->check(CLI::IsMember(c.roundings))
       ->capture_default_str();
-  app.add_option("--domain", domain,
+  app.add_option("--domain", c.domain,
                  "box (the ray inside the surface's box) or far (the paper's [0, T])")
-      ->check(CLI::IsMember(domains))
+      ->check(CLI::IsMember(c.domains))
       ->capture_default_str();
   app.add_option("-j,--threads", s.render.threads, "Threads (0: one per core)")
       ->capture_default_str();
+}
+
+/// What is written: the files, the directory, the messages.
+void add_output_options(CLI::App& app, settings& s, command_line& c) {
   app.add_option("-o,--output", s.output, "Image file for one surface (format from the extension)");
   app.add_option("--depth", s.depth, "Depth image for one surface (float, e.g. .exr)");
   auto* heatmap_option = app.add_option(
       "--heatmap", s.heatmap,
       "Cost heatmap for one surface (inclusion evaluations per pixel, or see --heatmap-of)");
-  std::string heatmap_of = "evaluations";
-  app.add_option("--heatmap-of", heatmap_of,
+  app.add_option("--heatmap-of", c.heatmap_of,
                  "What --heatmap shows: evaluations (inclusions per pixel) or instructions (an "
                  "equation's or model's tape instructions per pixel)")
       ->check(CLI::IsMember({"evaluations", "instructions"}))
@@ -548,54 +563,42 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--levels", s.levels,
                  "Beam picture for one surface: the tile level each pixel's search started from");
-  auto* dir_option = app.add_option("--out-dir", s.out_dir, "Directory for --surface all")
-                         ->capture_default_str()
-                         ->excludes(equation_option)
-                         ->excludes(model_option);
+  c.out_dir = app.add_option("--out-dir", s.out_dir, "Directory for --surface all")
+                  ->capture_default_str()
+                  ->excludes(c.equation)
+                  ->excludes(c.model_file);
   app.add_flag("-q,--quiet", s.quiet, "No progress, no summary lines");
   app.add_flag("--dry-run", s.dry_run,
                "Check the inputs and print the memory the run would need at its peak, then exit "
                "without rendering or writing anything");
+}
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "rangecast-render: error: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-
-  if (list) {
-    surfaces::for_each([](auto surface) {
-      std::printf("%-18s %-14s %s\n", std::string(surface.name).c_str(),
-                  std::string(surface.title).c_str(), std::string(surface.equation).c_str());
-    });
-    return 0;
-  }
-
-  s.out_dir_given = dir_option->count() > 0;
-  s.render.arith = arithmetics.at(arith);
-  s.render.method = methods.at(method);
-  s.render.rounding = roundings.at(rounding);
-  s.render.domain = domains.at(domain);
-  s.render.narrowing = !no_narrowing;
-  s.render.beams = !no_beams;
-  s.render.shrink_tapes = !no_shrink;
-  s.render.packets = !no_packets;
+/// The options given turned into settings, their combinations checked:
+/// throws usage_error for a bad one. `all`: every surface into --out-dir.
+bool apply(const command_line& c, settings& s) {
+  s.out_dir_given = c.out_dir->count() > 0;
+  s.render.arith = c.arithmetics.at(c.arith);
+  s.render.method = c.methods.at(c.method);
+  s.render.rounding = c.roundings.at(c.rounding);
+  s.render.domain = c.domains.at(c.domain);
+  s.render.narrowing = !c.no_narrowing;
+  s.render.beams = !c.no_beams;
+  s.render.shrink_tapes = !c.no_shrink;
+  s.render.packets = !c.no_packets;
   std::tie(s.render.width, s.render.height) = parse_size(s.size);
-  if (!(tolerance > 0 && tolerance < 1))
+  if (!(c.tolerance > 0 && c.tolerance < 1))
     throw usage_error("--tolerance must be in (0, 1), relative to the box diagonal, got " +
-                      std::to_string(tolerance));
-  s.render.tolerance = tolerance;
+                      std::to_string(c.tolerance));
+  s.render.tolerance = c.tolerance;
 
-  if (heatmap_of == "instructions") s.heatmap_of = cost_measure::instructions;
-  if (model_option->count() > 0) {
-    s.equation = "@" + model;
+  if (c.heatmap_of == "instructions") s.heatmap_of = cost_measure::instructions;
+  if (c.model_file->count() > 0) {
+    s.equation = "@" + c.model;
     s.model = true;
   }
-  const bool custom = equation_option->count() > 0 || model_option->count() > 0;
-  for (const CLI::Option* o : view_options)
+  s.custom = c.equation->count() > 0 || c.model_file->count() > 0;
+  const bool custom = s.custom;
+  for (const CLI::Option* o : c.view)
     if (o->count() > 0 && !custom)
       throw usage_error(o->get_name() + " needs --equation or --model");
   if (custom && s.output.empty()) s.output = "equation.png";
@@ -632,22 +635,24 @@ int run(int argc, char** argv) {
         if (same(files[a], files[b]))
           throw usage_error("--output, --depth, --heatmap and --levels must name different files");
   }
-  const double bytes = peak_bytes(s, all);
-  check_memory(s, all, bytes);
-  if (all) {
-    // The default directory is made for the run; a dry run only looks.
-    const bool made_later = s.dry_run && !s.out_dir_given && !fs::exists(s.out_dir);
-    if (!s.out_dir_given && !s.dry_run) fs::create_directories(s.out_dir);
-    if (!made_later && !fs::is_directory(s.out_dir))
-      throw usage_error("--out-dir '" + s.out_dir + "' does not exist");
-    if (!made_later && access(s.out_dir.c_str(), W_OK) != 0)
-      throw usage_error("--out-dir '" + s.out_dir + "' is not writable");
-  }
-  remove_partial_file_on_signals();
-  if (custom) return run_equation(s, bytes);
-  if (s.dry_run) return report_dry_run(s, all ? "--surface all" : "--surface " + s.surface, bytes);
+  return all;
+}
 
-  const int tiles = int(names.size());
+/// --out-dir for --surface all: made (unless a dry run), checked writable.
+void prepare_out_dir(const settings& s) {
+  // The default directory is made for the run; a dry run only looks.
+  const bool made_later = s.dry_run && !s.out_dir_given && !fs::exists(s.out_dir);
+  if (!s.out_dir_given && !s.dry_run) fs::create_directories(s.out_dir);
+  if (!made_later && !fs::is_directory(s.out_dir))
+    throw usage_error("--out-dir '" + s.out_dir + "' does not exist");
+  if (!made_later && access(s.out_dir.c_str(), W_OK) != 0)
+    throw usage_error("--out-dir '" + s.out_dir + "' is not writable");
+}
+
+/// The Table 1 surfaces: one into its files, or all into --out-dir with
+/// their contact sheets.
+int run_catalog(const settings& s, bool all) {
+  const int tiles = int(surface_names().size());
   std::optional<contact_sheet> sheet, costs, levels;
   if (all) {
     sheet.emplace(s.render.width, s.render.height, tiles, sheet_columns);
@@ -702,6 +707,43 @@ int run(int argc, char** argv) {
       std::printf("wrote %d images, heatmaps and contact sheets to %s/\n", k, s.out_dir.c_str());
   }
   return 0;
+}
+
+int run(int argc, char** argv) {
+  settings s;
+  command_line c;
+  c.arith = to_string(s.render.arith);
+  c.tolerance = s.render.tolerance;
+  CLI::App app{"Ray casts implicit surfaces h(x,y,z) = 0 with interval and affine arithmetic\n"
+               "(the surfaces of de Cusatis, de Figueiredo and Gattass, Table 1).",
+               "rangecast-render"};
+  app.footer(help_footer);
+  add_subject_options(app, s, c);
+  add_search_options(app, s, c);
+  add_output_options(app, s, c);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rangecast-render: error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (c.list) {
+    surfaces::for_each([](auto surface) {
+      std::printf("%-18s %-14s %s\n", std::string(surface.name).c_str(),
+                  std::string(surface.title).c_str(), std::string(surface.equation).c_str());
+    });
+    return 0;
+  }
+  const bool all = apply(c, s);
+  const double bytes = peak_bytes(s, all);
+  check_memory(s, all, bytes);
+  if (all) prepare_out_dir(s);
+  remove_partial_file_on_signals();
+  if (s.custom) return run_equation(s, bytes);
+  if (s.dry_run) return report_dry_run(s, all ? "--surface all" : "--surface " + s.surface, bytes);
+  return run_catalog(s, all);
 }
 
 } // namespace
