@@ -25,13 +25,19 @@ const FIDGET_VERSION: &str = "0.5.1"; // pinned with "=0.5.1" in Cargo.toml
 const USAGE: &str = "\
 usage: fidget-peer [--size N] [--threads T] [--reps R] [--warmup W]
                    [--surface NAME|all | --model FILE.vm] [--evaluator jit|vm]
-                   [--flip-z] [--pgm DIR]
+                   [--flip-z] [--isotropic] [--pgm DIR] [--depth-out DIR]
 
 Renders rangecast's Table 1 surfaces with Fidget 0.5.1's 3D voxel renderer:
 an orthographic depth image of an N x N x N voxel grid laid over the
 surface's box (Fidget's [-1,1]^3 mapped onto the box by world_to_model),
 viewed along -z (from above; --flip-z views from below). A pixel's depth is
-the index + 1 of the topmost voxel with h < 0 (0: no such voxel). With
+the index + 1 of the topmost voxel with h < 0 (0: no such voxel). Voxel
+(i, j, k) is Fidget's sample at its corner, model point
+  x = lo_x + i dx,  y = hi_y - (j + 1) dy,  z = lo_z + k dz,   d = extent / N
+(i, j, k in 0..N-1; j is the image row, top first; with --flip-z,
+z = hi_z - k dz). With --isotropic, x and y
+share the larger half-extent h, centred on the box: dx = dy = 2h / N and the
+grid starts at centre - h on both axes. With
 --model, the model in FILE.vm (Fidget's .vm text, read by
 Context::from_text) instead, rendered the same way over the box [-1,1]^3,
 named by the file's stem in the output line.
@@ -54,7 +60,12 @@ options:
   --model FILE.vm   a model in Fidget's .vm format instead, over [-1,1]^3
   --evaluator E     jit or vm (default jit)
   --flip-z          look from below (mirror the box in z)
+  --isotropic       the same scale on x and y: the larger half-extent of the
+                    two, centred on the box (square voxel columns)
   --pgm DIR         also write DIR/<surface>-depth.pgm and -normal.ppm
+  --depth-out DIR   also write DIR/<surface>-depth.bin: Fidget's depths of the
+                    last render, N*N little-endian u32 in image order (row 0
+                    at the top, +y), 0 where no voxel has h < 0
   -h, --help        this text
 
 surfaces:
@@ -204,7 +215,9 @@ struct Options {
     model: Option<PathBuf>,
     evaluator: Evaluator,
     flip_z: bool,
+    isotropic: bool,
     pgm: Option<PathBuf>,
+    depth_out: Option<PathBuf>,
 }
 
 fn usage_and_exit(code: i32) -> ! {
@@ -238,7 +251,9 @@ fn parse_args() -> Options {
         model: None,
         evaluator: Evaluator::Jit,
         flip_z: false,
+        isotropic: false,
         pgm: None,
+        depth_out: None,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -272,7 +287,9 @@ fn parse_args() -> Options {
                 }
             }
             "--flip-z" => o.flip_z = true,
+            "--isotropic" => o.isotropic = true,
             "--pgm" => o.pgm = Some(PathBuf::from(value())),
+            "--depth-out" => o.depth_out = Some(PathBuf::from(value())),
             _ => die(&format!("unknown argument {a:?}")),
         }
     }
@@ -341,17 +358,30 @@ impl Job {
     }
 }
 
-/// world_to_model: Fidget's world cube [-1,1]^3 onto the job's box,
-/// model = center + half * world per axis (z mirrored with --flip-z, so the
-/// camera, which looks along -z in world space, looks up from below).
-fn box_transform(s: &Job, flip_z: bool) -> Matrix4<f32> {
-    let c = |i: usize| 0.5 * (s.lo[i] + s.hi[i]);
-    let h = |i: usize| 0.5 * (s.hi[i] - s.lo[i]);
-    let hz = if flip_z { -h(2) } else { h(2) };
+/// world_to_model: Fidget's world cube [-1,1]^3 onto the box [lo, hi],
+/// model = center + half * world per axis (z mirrored with flip_z, so the
+/// camera, which looks along -z in world space, looks up from below). With
+/// isotropic, x and y both take the larger of their half-extents, so that a
+/// voxel column is square.
+///
+/// Fidget's screen_to_world (fidget-core render/region.rs) comes first:
+/// world = (screen - (N/2, N/2 - 1, N/2)) * 2/N with y negated, and a voxel
+/// is evaluated at its integer screen corner (fidget-raster voxel.rs), so
+/// voxel (i, j, k) is the model point
+///   x = c_x + h_x (2i/N - 1),  y = c_y + h_y (1 - 2(j + 1)/N),  z = c_z + h_z (2k/N - 1).
+fn box_transform(lo: [f32; 3], hi: [f32; 3], flip_z: bool, isotropic: bool) -> Matrix4<f32> {
+    let c = |i: usize| 0.5 * (lo[i] + hi[i]);
+    let mut h = [0, 1, 2].map(|i| 0.5 * (hi[i] - lo[i]));
+    if isotropic {
+        let hxy = h[0].max(h[1]);
+        h[0] = hxy;
+        h[1] = hxy;
+    }
+    let hz = if flip_z { -h[2] } else { h[2] };
     #[rustfmt::skip]
     let m = Matrix4::new(
-        h(0), 0.0,  0.0, c(0),
-        0.0,  h(1), 0.0, c(1),
+        h[0], 0.0,  0.0, c(0),
+        0.0,  h[1], 0.0, c(1),
         0.0,  0.0,  hz,  c(2),
         0.0,  0.0,  0.0, 1.0,
     );
@@ -423,6 +453,17 @@ fn write_images(dir: &PathBuf, name: &str, image: &voxel::Image, size: u32) -> s
     f.write_all(&normal)
 }
 
+/// The depths of image, as --depth-out writes them: width * height
+/// little-endian u32 in Fidget's image order (row-major, the top row first).
+fn write_depth(dir: &Path, name: &str, image: &voxel::Image) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut bytes = Vec::with_capacity(4 * image.len());
+    for p in image.iter() {
+        bytes.extend_from_slice(&p.depth.to_le_bytes());
+    }
+    std::fs::write(dir.join(format!("{name}-depth.bin")), bytes)
+}
+
 fn main() {
     let o = parse_args();
     let pool = ThreadPool::Custom(
@@ -444,11 +485,16 @@ fn main() {
             .collect(),
     };
     println!(
-        "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}^3 voxels, orthographic depth of a voxel grid{}; {}; warmup {} reps {}",
+        "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}^3 voxels, orthographic depth of a voxel grid{}{}; {}; warmup {} reps {}",
         o.evaluator.name(),
         o.threads,
         o.size,
         if o.flip_z { " (viewed from below)" } else { "" },
+        if o.isotropic {
+            " (x and y at one scale)"
+        } else {
+            ""
+        },
         env!("FIDGET_PEER_RUSTC"),
         o.warmup,
         o.reps,
@@ -459,7 +505,7 @@ fn main() {
         let (ctx, root) = (&s.ctx, s.root);
         let cfg = RenderConfig {
             image_size: o.size.into(),
-            world_to_model: box_transform(s, o.flip_z),
+            world_to_model: box_transform(s.lo, s.hi, o.flip_z, o.isotropic),
         };
         let stats = match o.evaluator {
             Evaluator::Jit => {
@@ -495,6 +541,115 @@ fn main() {
         if let Some(dir) = &o.pgm {
             if let Err(e) = write_images(dir, &s.name, &stats.image, o.size) {
                 die(&format!("cannot write images to {}: {e}", dir.display()));
+            }
+        }
+        if let Some(dir) = &o.depth_out {
+            if let Err(e) = write_depth(dir, &s.name, &stats.image) {
+                die(&format!("cannot write depths to {}: {e}", dir.display()));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The pixel-to-model mapping the README and --help state, checked
+    //! against Fidget itself: its matrices, and which point of a voxel its
+    //! renderer evaluates (planes between the samples).
+    use super::*;
+
+    const N: u32 = 64;
+
+    /// The documented model point of voxel (i, j, k) over [lo, hi].
+    fn documented(lo: [f32; 3], hi: [f32; 3], isotropic: bool, i: u32, j: u32, k: u32) -> [f64; 3] {
+        let c = |a: usize| 0.5 * (lo[a] as f64 + hi[a] as f64);
+        let mut h = [0, 1, 2].map(|a| 0.5 * (hi[a] as f64 - lo[a] as f64));
+        if isotropic {
+            h[0] = h[0].max(h[1]);
+            h[1] = h[0];
+        }
+        let d = h.map(|h| 2.0 * h / N as f64);
+        [
+            c(0) - h[0] + i as f64 * d[0],
+            c(1) + h[1] - (j + 1) as f64 * d[1],
+            c(2) - h[2] + k as f64 * d[2],
+        ]
+    }
+
+    fn config(lo: [f32; 3], hi: [f32; 3], isotropic: bool) -> RenderConfig {
+        RenderConfig {
+            image_size: N.into(),
+            world_to_model: box_transform(lo, hi, false, isotropic),
+        }
+    }
+
+    // The double torus's box: x and y extents differ.
+    const LO: [f32; 3] = [-1.1, -1.25, -0.55];
+    const HI: [f32; 3] = [1.1, 1.25, 0.55];
+
+    #[test]
+    fn matrices_map_voxels_as_documented() {
+        for isotropic in [false, true] {
+            let m = config(LO, HI, isotropic).mat();
+            for (i, j, k) in [
+                (0, 0, 0),
+                (N - 1, N - 1, N - 1),
+                (N / 2, N / 2, N / 2),
+                (3, 50, 17),
+            ] {
+                let p = m.transform_point(&nalgebra::Point3::new(i as f32, j as f32, k as f32));
+                let want = documented(LO, HI, isotropic, i, j, k);
+                for a in 0..3 {
+                    assert!(
+                        (p[a] as f64 - want[a]).abs() < 1e-5,
+                        "{isotropic} {i} {j} {k}: {p} {want:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Fidget's depths of the plane h = axis - at, which is inside below it.
+    fn render_plane(axis: Tree, at: f32, isotropic: bool) -> voxel::Image {
+        let mut ctx = Context::new();
+        let root = ctx.import(&(axis - at));
+        let shape = VmShape::new(&ctx, root).unwrap();
+        let bound: BoundShape<_, f32> = BoundShape::try_from(shape).unwrap();
+        config(LO, HI, isotropic).run(bound)
+    }
+
+    #[test]
+    fn voxels_are_sampled_at_their_corners() {
+        // Each plane sits a quarter voxel past sample m: a corner sample
+        // counts m inside, a centre sample would not.
+        let m = 20u32;
+        for isotropic in [false, true] {
+            let at = |a: usize| {
+                let p = documented(LO, HI, isotropic, m, N - 1 - m, m);
+                let q = documented(LO, HI, isotropic, m + 1, N - 2 - m, m + 1);
+                (0.75 * p[a] + 0.25 * q[a]) as f32
+            };
+            let x = render_plane(Tree::x(), at(0), isotropic);
+            let y = render_plane(Tree::y(), at(1), isotropic);
+            let z = render_plane(Tree::z(), at(2), isotropic);
+            for j in 0..N {
+                for i in 0..N {
+                    let o = (j * N + i) as usize;
+                    // x < at: columns i <= m are inside all the way up (saturated).
+                    assert_eq!(
+                        x[o].depth,
+                        if i <= m { N } else { 0 },
+                        "x {isotropic} {i} {j}"
+                    );
+                    // y < at: rows whose y = lo + (N - 1 - j) dy is sample m or below.
+                    assert_eq!(
+                        y[o].depth,
+                        if N - 1 - j <= m { N } else { 0 },
+                        "y {isotropic} {i} {j}"
+                    );
+                    // z < at: the topmost inside voxel is k = m, depth m + 1.
+                    assert_eq!(z[o].depth, m + 1, "z {isotropic} {i} {j}");
+                }
             }
         }
     }
