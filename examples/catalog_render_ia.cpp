@@ -1,6 +1,5 @@
 // The Table 1 ray casters for arithmetic::ia (see catalog_render.hpp).
 #include "catalog_render.hpp"
 
-template rangecast::frame
-rangecast::examples::render_catalog_as<rangecast::arithmetic::ia>(std::string_view,
-                                                                  const rangecast::render_options&);
+template rangecast::frame rangecast::examples::render_catalog_as<rangecast::arithmetic::ia>(
+    std::string_view, const rangecast::render_options&, const rangecast::scene*);

@@ -2,4 +2,4 @@
 #include "catalog_render.hpp"
 
 template rangecast::frame rangecast::examples::render_catalog_as<rangecast::arithmetic::raa>(
-    std::string_view, const rangecast::render_options&);
+    std::string_view, const rangecast::render_options&, const rangecast::scene*);
