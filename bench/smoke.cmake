@@ -132,9 +132,22 @@ elseif(NAME STREQUAL "stability")
   endif()
 elseif(NAME STREQUAL "speed")
   run(${BENCH} --smoke --csv ${WORK}/speed.csv --markdown ${WORK}/speed.md)
-  check_csv(${WORK}/speed.csv surface:9 configuration:3)
+  # Three perspective configurations and the orthographic one on Fidget's grid.
+  check_csv(${WORK}/speed.csv surface:9 configuration:4)
+  file(STRINGS ${WORK}/speed.csv ortho_rows REGEX ",orthographic beams RAA \\(defaults\\),")
+  list(LENGTH ortho_rows ortho_count)
+  if(NOT ortho_count EQUAL 9)
+    message(FATAL_ERROR "speed.csv: ${ortho_count} orthographic rows, not 9")
+  endif()
   file(READ ${WORK}/speed.md md)
   check_surfaces("${md}" "speed.md")
+  # The orthographic table, a row per surface after its heading.
+  string(FIND "${md}" "**Orthographic, on Fidget's grid**" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "speed.md has no orthographic table")
+  endif()
+  string(SUBSTRING "${md}" ${at} -1 ortho_md)
+  check_surfaces("${ortho_md}" "speed.md's orthographic table")
 elseif(NAME STREQUAL "models")
   # Two models, one generated and one read from models/, no peer.
   run(${BENCH} --size 16 --reps 1 --warmup 0 --models balls-8 colonnade --work-dir ${WORK}

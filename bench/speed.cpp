@@ -5,12 +5,18 @@
 // (reduced AA with beams), interleaved render by render so that machine
 // noise falls on all alike; medians, speed-ups inside the run, inclusion
 // evaluations per pixel (tile and ray), and the pixels where the beam frame
-// and the per-ray one disagree. With --peer, Fidget (bench/peers/fidget)
-// renders the same surface in the same rounds, as a process of its own.
+// and the per-ray one disagree. Beside them, in the same rounds, the
+// defaults on an orthographic view along -z whose pixels are Fidget's voxel
+// columns (bench/peer.hpp: ortho_like_fidget). With --peer, Fidget
+// (bench/peers/fidget) renders the same surface in the same rounds, as a
+// process of its own, and its depths are compared with the orthographic
+// frame's pixel by pixel.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -46,6 +52,8 @@ const std::vector<config> configs = {
     {"beams RAA (defaults)", arithmetic::raa, root_method::pure, true, true},
 };
 constexpr std::size_t old_defaults = 0, per_ray_raa = 1, defaults = 2;
+/// The orthographic rows: the defaults, on Fidget's grid.
+const char* const ortho_label = "orthographic beams RAA (defaults)";
 
 struct row {
   std::string name, title;
@@ -54,7 +62,19 @@ struct row {
   std::size_t disputed = 0;         ///< hit or miss differs, neither side proven
   std::size_t contradicted = 0;     ///< a proven answer the other side does not give
   std::optional<double> peer_ms;    ///< Fidget, when run
+  // The orthographic view on Fidget's grid (ortho_like_fidget), the defaults:
+  double ortho_ms = 0, ortho_evals_per_px = 0;
+  std::size_t ortho_hits = 0;
+  double grid_offset = 0;                       ///< pixel centres off the voxel columns, in voxels
+  std::optional<double> peer_ortho_ms;          ///< Fidget on that grid (--isotropic)
+  std::optional<bench::depth_agreement> agrees; ///< its depths against ours
 };
+
+/// The CSV's "none" for a count that was not measured.
+std::string count_or_none(const std::optional<bench::depth_agreement>& a,
+                          std::size_t bench::depth_agreement::*field) {
+  return a ? std::to_string((*a).*field) : std::string("none");
+}
 
 } // namespace
 
@@ -84,15 +104,38 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (smoke) size = 16, reps = 1;
 
+  // Where the peer writes its depths (--depth-out), removed at the end.
+  std::string depth_dir;
+  if (!peer.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "rangecast-speed-XXXXXX");
+    if (!mkdtemp(pattern.data())) {
+      std::cerr << "speed: cannot make a directory for the peer's depths\n";
+      return 1;
+    }
+    depth_dir = pattern;
+  }
+
   bench::print_machine(threads);
   std::vector<row> rows;
   surfaces::for_each([&](auto surface) {
     std::cerr << "speed: " << surface.title << "...\n";
     const scene view = surface.view();
-    row r{std::string(surface.name), std::string(surface.title), {}, {}, 0, 0, std::nullopt};
+    row r;
+    r.name = surface.name;
+    r.title = surface.title;
     std::vector<std::vector<double>> times(configs.size());
-    std::vector<double> peer_times;
+    std::vector<double> peer_times, ortho_times, peer_ortho_times;
     r.evals_per_px.resize(configs.size());
+    // Fidget's grid and the orthographic view on it; checked for every pixel.
+    const bench::fidget_grid grid{view.bounds, size, true};
+    const scene ortho = bench::ortho_like_fidget(view, size);
+    const bench::grid_match match = bench::match_grid(ortho, grid);
+    r.grid_offset = match.along_minus_z ? match.worst_offset : HUGE_VAL;
+    // A box as wide as it is deep is the peer's default grid: its one run
+    // serves both tables. Otherwise the orthographic rows' Fidget is a run of
+    // its own with --isotropic.
+    const bool square = view.bounds.hi.x - view.bounds.lo.x == view.bounds.hi.y - view.bounds.lo.y;
+    frame ortho_frame;
     for (int round = -1; round < reps; ++round) { // round -1: the warm-up
       std::vector<frame> frames;
       for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -109,6 +152,21 @@ int main(int argc, char** argv) {
         if (round >= 0) times[c].push_back(f.totals.seconds * 1e3);
         r.evals_per_px[c] = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);
       }
+      {
+        render_options o;
+        o.width = o.height = size;
+        o.threads = threads;
+#ifdef RANGECAST_BENCH_NATIVE
+        ortho_frame = render<rounding::outward>(surface, ortho, configs[defaults].applied_to(o));
+#else
+        ortho_frame = examples::render_catalog(surface.name, configs[defaults].applied_to(o), ortho,
+                                               rounding_mode::outward);
+#endif
+        if (round >= 0) ortho_times.push_back(ortho_frame.totals.seconds * 1e3);
+        r.ortho_evals_per_px =
+            double(ortho_frame.totals.inclusion_evaluations()) / double(ortho_frame.totals.pixels);
+        r.ortho_hits = ortho_frame.totals.hits;
+      }
       if (round == -1) {
         const bench::agreement a =
             bench::compare_frames(frames[per_ray_raa], frames[defaults],
@@ -116,14 +174,35 @@ int main(int argc, char** argv) {
         r.disputed = a.unproven.size();
         r.contradicted = a.broken.size();
       }
-      if (round >= 0 && !peer.empty())
-        if (const auto t = bench::run_peer(peer, r.name, size, threads)) peer_times.push_back(*t);
+      if (round >= 0 && !peer.empty()) {
+        // The first timed round also writes the depths of the grid ours matches.
+        const std::string depth_out = round == 0 ? "--depth-out '" + depth_dir + "'" : "";
+        const auto t = bench::run_peer(peer, r.name, size, threads, square ? depth_out : "");
+        if (t) peer_times.push_back(*t);
+        if (square) {
+          if (t) peer_ortho_times.push_back(*t);
+        } else if (const auto u =
+                       bench::run_peer(peer, r.name, size, threads, "--isotropic " + depth_out)) {
+          peer_ortho_times.push_back(*u);
+        }
+      }
     }
     for (const auto& t : times)
       r.ms.push_back(median(t));
+    r.ortho_ms = median(ortho_times);
     if (!peer_times.empty()) r.peer_ms = median(peer_times);
+    if (!peer_ortho_times.empty()) r.peer_ortho_ms = median(peer_ortho_times);
+    if (!peer.empty()) {
+      const std::string file = depth_dir + "/" + r.name + "-depth.bin";
+      if (const auto depth = bench::read_peer_depth(file, size))
+        r.agrees = bench::compare_depths(ortho_frame, ortho, grid, *depth);
+      else
+        std::cerr << "speed: " << r.title << ": no depths from the peer in " << file << '\n';
+      std::filesystem::remove(file);
+    }
     rows.push_back(std::move(r));
   });
+  if (!depth_dir.empty()) std::filesystem::remove_all(depth_dir);
 
   std::ostringstream md;
   md << "`bench/speed`: " << size << "x" << size << ", " << threads
@@ -162,7 +241,51 @@ int main(int argc, char** argv) {
         "answer contradicted would be counted beside them. What each side computes: ours, "
         "perspective rays, the first root of h along each to the tolerance, proven where it "
         "can be, with a shaded normal; Fidget, the orthographic depth of a voxel grid of the "
-        "same box (the first voxel with h < 0 from above, f32, no refinement), with normals.\n";
+        "same box (the first voxel with h < 0 from above, f32, no refinement), with normals; "
+        "the table below renders ours on Fidget's grid.\n";
+
+  double worst_offset = 0;
+  for (const row& r : rows)
+    worst_offset = std::max(worst_offset, r.grid_offset);
+  md << "\n**Orthographic, on Fidget's grid**: each surface seen along -z over the same box, "
+     << size << "x" << size
+     << ", each pixel's ray down the middle of one of the voxel columns of Fidget's heightmap "
+        "(the pixels' centres on the columns' sample points to "
+     << format("%.1e", worst_offset)
+     << " voxels, checked for every pixel; where the box's x and y extents differ, the shorter "
+        "widened to the longer about the centre, as the peer's --isotropic does), rendered with "
+        "the defaults (beams, reduced AA) in the same rounds as the table above.";
+  if (!peer.empty())
+    md << " Fidget's depths compared with ours pixel by pixel as z heights: ours the eye's z "
+          "less the ray's t; Fidget's depth d (voxel d - 1 the topmost sample with h < 0) the z "
+          "midway between voxels d - 1 and d. Within a voxel: of the pixels both hit, those "
+          "whose z differ by at most the box's z extent / "
+       << size << "; ours only, Fidget only: pixels one side hits and the other misses.";
+  md << "\n\n| surface | orthographic ms | perspective ms | evaluations / px | hits |"
+     << (peer.empty()
+             ? ""
+             : " Fidget ms | Fidget / orthographic | both hit | within a voxel | ours only "
+               "| Fidget only | mean dz, voxels |")
+     << "\n|---|";
+  for (std::size_t k = 0; k < 4 + (peer.empty() ? 0 : 7); ++k)
+    md << "---:|";
+  md << '\n';
+  for (const row& r : rows) {
+    const auto ms = [](double t) { return format(t >= 100 ? "%.0f" : "%.1f", t); };
+    md << "| " << r.title << " | " << ms(r.ortho_ms) << " | " << ms(r.ms[defaults]) << " | "
+       << format("%.2f", r.ortho_evals_per_px) << " | " << r.ortho_hits << " |";
+    if (!peer.empty()) {
+      const std::string none = "—";
+      md << ' ' << (r.peer_ortho_ms ? ms(*r.peer_ortho_ms) : none) << " | "
+         << (r.peer_ortho_ms ? format("%.2f", *r.peer_ortho_ms / r.ortho_ms) : none) << " | ";
+      if (const auto& a = r.agrees)
+        md << a->both << " | " << format("%.2f%%", 100 * a->within_fraction()) << " | "
+           << a->ours_only << " | " << a->peer_only << " | " << format("%.2f", a->mean_dz) << " |";
+      else
+        md << none << " | " << none << " | " << none << " | " << none << " | " << none << " |";
+    }
+    md << '\n';
+  }
   md << "\nmachine: " << bench::cpu_model() << "; compiler: " << bench::compiler()
      << "; flags: " << RANGECAST_BUILD_FLAGS << '\n';
   std::cout << '\n' << md.str();
@@ -176,18 +299,36 @@ int main(int argc, char** argv) {
   }
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
-    csv << "surface,configuration,median_ms,evals_per_pixel\n";
+    // The agreement columns (pixels: both hit, of those within a voxel, one
+    // side only) are the orthographic rows' with a peer, "none" elsewhere.
+    csv << "surface,configuration,median_ms,evals_per_pixel,both_hit,within_voxel,ours_only,"
+           "peer_only\n";
+    const std::string none = ",none,none,none,none\n";
     for (const row& r : rows) {
       for (std::size_t c = 0; c < configs.size(); ++c)
         csv << r.name << ',' << configs[c].label << ',' << r.ms[c] << ',' << r.evals_per_px[c]
-            << '\n';
-      if (r.peer_ms) csv << r.name << ",Fidget," << *r.peer_ms << ",none\n";
+            << none;
+      if (r.peer_ms) csv << r.name << ",Fidget," << *r.peer_ms << ",none" << none;
+      csv << r.name << ',' << ortho_label << ',' << r.ortho_ms << ',' << r.ortho_evals_per_px;
+      using a = bench::depth_agreement;
+      for (const auto field : {&a::both, &a::within, &a::ours_only, &a::peer_only})
+        csv << ',' << count_or_none(r.agrees, field);
+      csv << '\n';
+      if (r.peer_ortho_ms)
+        csv << r.name << ",Fidget orthographic," << *r.peer_ortho_ms << ",none" << none;
     }
     if (!csv) {
       std::cerr << "speed: cannot write '" << csv_path << "'\n";
       return 1;
     }
   }
+  // Pixels off Fidget's columns would compare other points: the bench's own error.
+  for (const row& r : rows)
+    if (!(r.grid_offset <= 1e-9)) {
+      std::cerr << "speed: " << r.title << ": the orthographic pixels miss Fidget's voxel columns ("
+                << r.grid_offset << " voxels)\n";
+      return 4;
+    }
   // A contradicted proven answer is a lost root or a false proof: fail loudly.
   for (const row& r : rows)
     if (r.contradicted) {
