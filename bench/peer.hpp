@@ -154,6 +154,7 @@ struct depth_agreement {
   std::size_t ours_only = 0; ///< we hit, the peer reports no depth
   std::size_t peer_only = 0; ///< the peer reports a depth, we miss
   double mean_dz = 0;        ///< mean |dz| over both, in voxels
+  double worst_dz = 0;       ///< the largest |dz| over both, in voxels
   double within_fraction() const noexcept { return both ? double(within) / double(both) : 0.0; }
 };
 inline depth_agreement compare_depths(const rangecast::frame& f, const rangecast::scene& s,
@@ -172,6 +173,7 @@ inline depth_agreement compare_depths(const rangecast::frame& f, const rangecast
       ++out.both;
       out.within += dz <= 1;
       sum += dz;
+      out.worst_dz = std::max(out.worst_dz, dz);
     }
   }
   out.mean_dz = out.both ? sum / double(out.both) : 0.0;

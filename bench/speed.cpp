@@ -256,16 +256,23 @@ int main(int argc, char** argv) {
         "widened to the longer about the centre, as the peer's --isotropic does), rendered with "
         "the defaults (beams, reduced AA) in the same rounds as the table above.";
   if (!peer.empty())
-    md << " Fidget's depths compared with ours pixel by pixel as z heights: ours the eye's z "
+    md << " Fidget ms: its render of the same grid (the run of the table above where the box's x "
+          "and y extents are equal, one with --isotropic where they differ). Its depths compared "
+          "with ours pixel by pixel as z heights: ours the eye's z "
           "less the ray's t; Fidget's depth d (voxel d - 1 the topmost sample with h < 0) the z "
-          "midway between voxels d - 1 and d. Within a voxel: of the pixels both hit, those "
-          "whose z differ by at most the box's z extent / "
-       << size << "; ours only, Fidget only: pixels one side hits and the other misses.";
+          "midway between voxels d - 1 and d, so that a crossing found exactly is at most half "
+          "a voxel off. Within a voxel: of the pixels both hit, those whose z differ by at most "
+          "the box's z extent / "
+       << size
+       << "; dz: the mean and the worst |dz| over those pixels; ours only, Fidget only: pixels one "
+          "side hits and the "
+          "other misses (Fidget sees h change sign between two samples; ours also sees h touch 0 "
+          "without crossing it, as on Steiner's axes).";
   md << "\n\n| surface | orthographic ms | perspective ms | evaluations / px | hits |"
      << (peer.empty()
              ? ""
              : " Fidget ms | Fidget / orthographic | both hit | within a voxel | ours only "
-               "| Fidget only | mean dz, voxels |")
+               "| Fidget only | dz mean / worst, voxels |")
      << "\n|---|";
   for (std::size_t k = 0; k < 4 + (peer.empty() ? 0 : 7); ++k)
     md << "---:|";
@@ -280,7 +287,8 @@ int main(int argc, char** argv) {
          << (r.peer_ortho_ms ? format("%.2f", *r.peer_ortho_ms / r.ortho_ms) : none) << " | ";
       if (const auto& a = r.agrees)
         md << a->both << " | " << format("%.2f%%", 100 * a->within_fraction()) << " | "
-           << a->ours_only << " | " << a->peer_only << " | " << format("%.2f", a->mean_dz) << " |";
+           << a->ours_only << " | " << a->peer_only << " | " << format("%.2f", a->mean_dz) << " / "
+           << format("%.2f", a->worst_dz) << " |";
       else
         md << none << " | " << none << " | " << none << " | " << none << " | " << none << " |";
     }
@@ -300,10 +308,11 @@ int main(int argc, char** argv) {
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
     // The agreement columns (pixels: both hit, of those within a voxel, one
-    // side only) are the orthographic rows' with a peer, "none" elsewhere.
+    // side only; |dz| in voxels over both) are the orthographic rows' with a
+    // peer, "none" elsewhere.
     csv << "surface,configuration,median_ms,evals_per_pixel,both_hit,within_voxel,ours_only,"
-           "peer_only\n";
-    const std::string none = ",none,none,none,none\n";
+           "peer_only,mean_dz_voxels,worst_dz_voxels\n";
+    const std::string none = ",none,none,none,none,none,none\n";
     for (const row& r : rows) {
       for (std::size_t c = 0; c < configs.size(); ++c)
         csv << r.name << ',' << configs[c].label << ',' << r.ms[c] << ',' << r.evals_per_px[c]
@@ -313,7 +322,10 @@ int main(int argc, char** argv) {
       using a = bench::depth_agreement;
       for (const auto field : {&a::both, &a::within, &a::ours_only, &a::peer_only})
         csv << ',' << count_or_none(r.agrees, field);
-      csv << '\n';
+      if (r.agrees)
+        csv << ',' << r.agrees->mean_dz << ',' << r.agrees->worst_dz << '\n';
+      else
+        csv << ",none,none\n";
       if (r.peer_ortho_ms)
         csv << r.name << ",Fidget orthographic," << *r.peer_ortho_ms << ",none" << none;
     }
