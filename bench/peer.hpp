@@ -76,11 +76,18 @@ struct fidget_grid {
   }
   /// The z the peer's depth d (1..n; 0 is a miss) stands for: the topmost
   /// sample with h < 0 is voxel d - 1 and the one above it, d, is not, so
-  /// h changes sign between them; their midpoint. At d = n (Fidget folds
-  /// depths n - 1 and n together, and a column inside up to the box's top
-  /// is n as well) the same formula gives hi_z - d_z / 2.
+  /// h changes sign between them; their midpoint. Fidget reports depth
+  /// n - 1 as n too (fidget-raster's render clamps depths >= n - 1 to n),
+  /// so d = n means voxel n - 2 or n - 1: see surface_z_candidates.
   double surface_z(std::uint32_t depth) const noexcept {
     return bounds.lo.z + (double(depth) - 0.5) * voxel_size().z;
+  }
+  /// The peer's |z - depth's z| in voxels, the nearer of the two readings
+  /// of a depth n (n - 1 or n).
+  double distance_in_voxels(double z, std::uint32_t depth) const noexcept {
+    const double voxel = voxel_size().z, dz = std::abs(z - surface_z(depth)) / voxel;
+    return depth == std::uint32_t(n) ? std::min(dz, std::abs(z - surface_z(depth - 1)) / voxel)
+                                     : dz;
   }
 };
 
@@ -162,14 +169,13 @@ inline depth_agreement compare_depths(const rangecast::frame& f, const rangecast
                                       const std::vector<std::uint32_t>& peer) {
   depth_agreement out;
   out.pixels = peer.size();
-  const double voxel = grid.voxel_size().z;
   double sum = 0;
   for (std::size_t k = 0; k < peer.size() && k < f.depth.size(); ++k) {
     const bool ours = f.status[k] != rangecast::pixel_status::miss, theirs = peer[k] != 0;
     out.ours_only += ours && !theirs;
     out.peer_only += theirs && !ours;
     if (ours && theirs) {
-      const double dz = std::abs((s.view.eye.z - f.depth[k]) - grid.surface_z(peer[k])) / voxel;
+      const double dz = grid.distance_in_voxels(s.view.eye.z - f.depth[k], peer[k]);
       ++out.both;
       out.within += dz <= 1;
       sum += dz;

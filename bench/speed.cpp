@@ -261,7 +261,8 @@ int main(int argc, char** argv) {
           "with ours pixel by pixel as z heights: ours the eye's z "
           "less the ray's t; Fidget's depth d (voxel d - 1 the topmost sample with h < 0) the z "
           "midway between voxels d - 1 and d, so that a crossing found exactly is at most half "
-          "a voxel off. Within a voxel: of the pixels both hit, those whose z differ by at most "
+          "a voxel off (Fidget reports depth N - 1 as N: a depth N is read as either, the "
+          "nearer). Within a voxel: of the pixels both hit, those whose z differ by at most "
           "the box's z extent / "
        << size
        << "; dz: the mean and the worst |dz| over those pixels; ours only, Fidget only: pixels one "
