@@ -72,6 +72,28 @@ target_compile_options(rangecast_warnings INTERFACE
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic>"
   $<$<CXX_COMPILER_ID:MSVC>:/W4>)
 
+# The API reference, an optional target `docs` (Doxygen: scripts/setup
+# installs it): docs/reference/Doxyfile.in says what it takes in and that an
+# undocumented public name fails it.
+if(rangecast_is_top_level)
+  find_program(RANGECAST_DOXYGEN doxygen)
+  if(RANGECAST_DOXYGEN)
+    set(RANGECAST_DOCS_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs)
+    configure_file(docs/reference/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+    add_custom_target(docs
+      COMMAND ${RANGECAST_DOXYGEN} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+      COMMAND ${CMAKE_COMMAND} -E echo "API reference: ${RANGECAST_DOCS_OUTPUT}/html/index.html"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+      COMMENT "Doxygen: the API reference from the headers"
+      VERBATIM)
+  else()
+    add_custom_target(docs
+      COMMAND ${CMAKE_COMMAND} -E echo "docs: Doxygen not found (Debian: doxygen; scripts/setup installs it)"
+      COMMAND ${CMAKE_COMMAND} -E false
+      VERBATIM)
+  endif()
+endif()
+
 if(rangecast_is_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
