@@ -123,10 +123,10 @@ if(RANGECAST_TEST_EXPECT_CONTRACTION)
 endif()
 # Tests that share a definition with a benchmark find it in bench/: the
 # stability tests assert the cases of bench/stability/cases.hpp, which the
-# report shows; the beam, shrink and record tests judge frames by
+# report shows; the beam, shrink, options and record tests judge frames by
 # bench/agreement.hpp, as bench/speed does.
 set(rangecast_bench_sharing_sources ${rangecast_test_sources})
-list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_|raycast_shrink_|record_)")
+list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_|raycast_shrink_|raycast_options_|record_)")
 if(rangecast_bench_sharing_sources)
   set_source_files_properties(${rangecast_bench_sharing_sources} PROPERTIES
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)
