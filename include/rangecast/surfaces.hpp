@@ -23,6 +23,10 @@
 #include "scalar.hpp"
 #include "scene.hpp"
 
+/// The paper's Table 1. Each surface is a struct with the same members: its
+/// name (for command lines and file names), Table 1's title and equation as
+/// text, a generic call operator h(x, y, z) written as that equation (on
+/// double, interval, affine and dual alike), and view(), a scene that frames it.
 namespace rangecast::surfaces {
 
 /// The view every surface uses but for its eye: z up, a light from above
@@ -39,7 +43,12 @@ inline scene framed(box bounds, glm::dvec3 eye, double fov_degrees,
   return s;
 }
 
+/// The unit sphere.
 struct sphere {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "sphere", title = "Sphere";
   static constexpr std::string_view equation = "x^2 + y^2 + z^2 - 1";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -49,10 +58,15 @@ struct sphere {
   static scene view() {
     return framed({glm::dvec3(-1.05), glm::dvec3(1.05)}, {3.0, -4.2, 2.4}, 28.0);
   }
+  ///@}
 };
 
 /// A drop with its cusp at (0, 0, 1).
 struct drop {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "drop", title = "Drop";
   static constexpr std::string_view equation = "4(x^2 + y^2) - (1 + z)(1 - z)^3";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -62,10 +76,15 @@ struct drop {
   static scene view() {
     return framed({{-0.7, -0.7, -1.05}, {0.7, 0.7, 1.05}}, {2.6, -3.6, 1.5}, 30.0);
   }
+  ///@}
 };
 
 /// Drop, expanded.
 struct drop_plus {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "drop-plus", title = "Drop+";
   static constexpr std::string_view equation = "4x^2 + 4y^2 - 1 + 2z - 2z^3 + z^4";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -73,11 +92,16 @@ struct drop_plus {
     return 4.0 * x2 + 4.0 * y2 - 1.0 + 2.0 * z - 2.0 * z3 + pow(z, 4);
   }
   static scene view() { return drop::view(); }
+  ///@}
 };
 
 /// A spindle torus: (rho - 1)^2 + z^2 = 1.5^2 with rho = sqrt(x^2 + y^2), so the
 /// tube passes through the axis; extent 2.5 across, 1.5 up.
 struct torus {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "torus", title = "Torus";
   static constexpr std::string_view equation = "(x^2 + y^2 + z^2 - 1 - 0.25)^2 - 4(x^2 + y^2)";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -87,10 +111,15 @@ struct torus {
   static scene view() {
     return framed({{-2.55, -2.55, -1.55}, {2.55, 2.55, 1.55}}, {5.5, -7.5, 6.0}, 32.0);
   }
+  ///@}
 };
 
 /// Two holes side by side along x; |z| <= 0.5.
 struct double_torus {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "double-torus", title = "Double torus";
   static constexpr std::string_view equation = "(4x^2(1 - x^2) - y^2)^2 + z^2 - 0.25";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -100,10 +129,15 @@ struct double_torus {
   static scene view() {
     return framed({{-1.1, -1.25, -0.55}, {1.1, 1.25, 0.55}}, {2.2, -4.0, 4.4}, 34.0);
   }
+  ///@}
 };
 
 /// Double torus, expanded.
 struct double_torus_plus {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "double-torus-plus", title = "Double torus+";
   static constexpr std::string_view equation =
       "16x^4 - 32x^6 - 8x^2y^2 + 16x^8 + 8x^4y^2 + y^4 + z^2 - 0.25";
@@ -116,10 +150,15 @@ struct double_torus_plus {
     return 16.0 * x4 - 32.0 * x6 - eight_x2y2 + 16.0 * x8 + eight_x4y2 + y4 + sqr(z) - 0.25;
   }
   static scene view() { return double_torus::view(); }
+  ///@}
 };
 
 /// Mitchell's surface [16]: a blob with six bumps, extent 1.98 on each axis.
 struct mitchell {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "mitchell", title = "Mitchell";
   static constexpr std::string_view equation =
       "4(x^4 + (y^2 + z^2)^2) + 17x^2(y^2 + z^2) - 20(x^2 + y^2 + z^2) + 17";
@@ -130,12 +169,17 @@ struct mitchell {
   static scene view() {
     return framed({glm::dvec3(-2.05), glm::dvec3(2.05)}, {5.0, -7.0, 4.5}, 32.0);
   }
+  ///@}
 };
 
 /// A height field, z = r^6 sin^2(3 theta) - r^8: six peaks of height 27/256 at
 /// r^2 = 3/4, falling steeply outside. It is unbounded, so the box cuts it to
 /// the square |x|, |y| <= 1 and z >= -0.6: a terrain patch, as in Figure 3.
 struct six_peak {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "six-peak", title = "Six-peak";
   static constexpr std::string_view equation = "(3x^2 - y^2)^2 y^2 - (x^2 + y^2)^4 - z";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -146,6 +190,7 @@ struct six_peak {
     return framed({{-1.0, -1.0, -0.6}, {1.0, 1.0, 0.15}}, {1.9, -2.6, 2.1}, 34.0,
                   {0.0, 0.0, -0.15});
   }
+  ///@}
 };
 
 /// Steiner's Roman surface: within |x|, |y|, |z| <= 1/2, but its zero set
@@ -153,6 +198,10 @@ struct six_peak {
 /// every term), and along them the gradient vanishes. The box [-0.8, 0.8]^3
 /// shows the axes as the stubs interval methods see, as the paper does.
 struct steiner {
+  /// @name Surface interface
+  ///@{
+
+  /// The members every surface has; rangecast::surfaces says what each is.
   static constexpr std::string_view name = "steiner", title = "Steiner";
   static constexpr std::string_view equation = "x^2y^2 + y^2z^2 + z^2x^2 + xyz";
   auto operator()(const auto& x, const auto& y, const auto& z) const {
@@ -163,6 +212,7 @@ struct steiner {
   static scene view() {
     return framed({glm::dvec3(-0.8), glm::dvec3(0.8)}, {2.0, -2.7, 1.8}, 34.0);
   }
+  ///@}
 };
 
 /// Table 1, in the paper's order.
