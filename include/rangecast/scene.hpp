@@ -14,10 +14,10 @@ namespace rangecast {
 
 /// An axis-aligned box [lo, hi].
 struct box {
-  glm::dvec3 lo{-1.0};
-  glm::dvec3 hi{1.0};
+  glm::dvec3 lo{-1.0}; ///< the least corner
+  glm::dvec3 hi{1.0};  ///< the greatest corner
 
-  glm::dvec3 center() const noexcept { return (lo + hi) * 0.5; }
+  glm::dvec3 center() const noexcept { return (lo + hi) * 0.5; } ///< the midpoint of lo and hi
   /// The length of the diagonal: the scene's size, which tolerances scale by.
   double diagonal() const noexcept { return glm::length(hi - lo); }
 };
@@ -44,8 +44,10 @@ inline std::optional<std::pair<double, double>> clip(const box& b, const glm::dv
 /// parallel to target - eye, starting on the plane through eye across it
 /// (a CAD view, or a heightmap as libfive and Fidget render them).
 struct camera {
-  glm::dvec3 eye{0.0, 0.0, 5.0};
-  glm::dvec3 target{0.0};
+  glm::dvec3 eye{0.0, 0.0, 5.0}; ///< where the rays start (orthographic: the plane's centre)
+  glm::dvec3 target{0.0};        ///< the point seen at the image's centre
+  /// The image's up: any direction not parallel to target - eye (the image
+  /// plane takes its part perpendicular to the view).
   glm::dvec3 up{0.0, 1.0, 0.0};
   double fov_degrees = 40.0; ///< vertical field of view (pinhole)
   /// Orthographic: the view's height in scene units (its width follows the
@@ -55,16 +57,16 @@ struct camera {
 
 /// A directional light, given as the direction towards it.
 struct light {
-  glm::dvec3 direction{-0.4, 0.6, 0.7};
+  glm::dvec3 direction{-0.4, 0.6, 0.7}; ///< towards the light, any length (shading normalizes it)
 };
 
 /// One surface's picture: where to look from, what lights it, what is behind.
 struct scene {
-  box bounds;
-  camera view;
-  light sun;
-  glm::dvec3 background{0.93, 0.93, 0.95};
-  glm::dvec3 color{0.80, 0.28, 0.06}; ///< the surface's diffuse colour (linear RGB)
+  box bounds;  ///< holds the surface: each ray's search domain comes from it
+  camera view; ///< where to look from
+  light sun;   ///< what lights it
+  glm::dvec3 background{0.93, 0.93, 0.95}; ///< the colour of pixels that miss (linear RGB)
+  glm::dvec3 color{0.80, 0.28, 0.06};      ///< the surface's diffuse colour (linear RGB)
 };
 
 } // namespace rangecast
