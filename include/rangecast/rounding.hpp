@@ -102,6 +102,8 @@ public:
       return next_down(x);
     return x - a * phi<T>;
   }
+  /// An upper bound for an exactly rounded operation result: x + phi |x|,
+  /// the mirror image of down.
   template <std::floating_point T>
   RANGECAST_INLINE static constexpr T up(T x) noexcept {
     const T a = x < 0 ? -x : x;
@@ -141,6 +143,7 @@ public:
   static constexpr T down_libm(T x) noexcept {
     return next_down(next_down(x));
   }
+  /// The upper bound of a libm result, likewise two steps up.
   template <std::floating_point T>
   static constexpr T up_libm(T x) noexcept {
     return next_up(next_up(x));
@@ -154,6 +157,11 @@ struct none {
   /// Results enclose the floating-point result of the formulas, not always
   /// the exact real one.
   static constexpr bool encloses = false;
+
+  /// @name The policy's maps, all identities
+  ///@{
+
+  /// Bounds as computed: no rounding.
   template <std::floating_point T>
   RANGECAST_INLINE static constexpr void round_bounds(T&, T&) noexcept {}
   template <std::floating_point T>
@@ -172,6 +180,7 @@ struct none {
   static constexpr T up_libm(T x) noexcept {
     return x;
   }
+  ///@}
 };
 
 } // namespace rounding
