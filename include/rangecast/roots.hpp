@@ -56,6 +56,7 @@ enum class root_status {
               ///< (also when it cut a refinement short: t is then that bracket's midpoint)
 };
 
+/// The status's name, for output.
 inline const char* to_string(root_status s) noexcept {
   switch (s) {
   case root_status::verified:
@@ -70,6 +71,7 @@ inline const char* to_string(root_status s) noexcept {
   return "?";
 }
 
+/// The method's name, as the command lines spell it.
 inline const char* to_string(root_method m) noexcept {
   switch (m) {
   case root_method::pure:
@@ -84,11 +86,12 @@ inline const char* to_string(root_method m) noexcept {
   return "?";
 }
 
+/// How first_root and all_roots search.
 struct root_options {
   /// Stop splitting a piece narrower than this (absolute, in the parameter).
   /// 0 is allowed: pieces are then split down to floating-point resolution.
   double tolerance = 1e-6;
-  root_method method = root_method::pure;
+  root_method method = root_method::pure; ///< how pieces that may hold a root are processed
   /// AA only: shrink each piece to the paper's parallelogram (Section 5; the
   /// "AA" columns of Table 2; false gives "AA'"). Ignored for interval.
   bool narrowing = true;
@@ -136,9 +139,9 @@ template <std::floating_point T>
 struct root_estimate {
   T t;                   ///< the estimate, inside the enclosure
   interval<T> enclosure; ///< see above: what it holds depends on the status
-  root_status status;
-  bool unique = false; ///< a verified root, proven the only one in the enclosure (f
-                       ///< monotone there); never set on an unproven piece
+  root_status status;    ///< what is known of the root: what the enclosure holds
+  bool unique = false;   ///< a verified root, proven the only one in the enclosure (f
+                         ///< monotone there); never set on an unproven piece
 };
 
 /// Work done by one search; Table 3 counts inclusion_evaluations().
@@ -148,9 +151,11 @@ struct root_stats {
   std::size_t point_evaluations = 0; ///< f at single points (sign tests, Brent)
   std::size_t subdivisions = 0;      ///< pieces split in two
   std::size_t max_depth = 0;         ///< the deepest stack of pending pieces
+  /// F and G together, the paper's cost measure (Table 3).
   constexpr std::size_t inclusion_evaluations() const noexcept {
     return f_evaluations + g_evaluations;
   }
+  /// Adds another search's work (max_depth: the deeper of the two).
   constexpr root_stats& operator+=(const root_stats& o) noexcept {
     f_evaluations += o.f_evaluations;
     g_evaluations += o.g_evaluations;
@@ -161,16 +166,18 @@ struct root_stats {
   }
 };
 
+/// What first_root returns.
 template <std::floating_point T>
 struct first_root_result {
   std::optional<root_estimate<T>> root; ///< nullopt: every piece of the domain was excluded
-  root_stats stats;
+  root_stats stats;                     ///< the work the search did
 };
 
+/// What all_roots returns.
 template <std::floating_point T>
 struct all_roots_result {
   std::vector<root_estimate<T>> roots; ///< in increasing order; roots that touch are merged
-  root_stats stats;
+  root_stats stats;                    ///< the work the search did
 };
 
 /// An affine form of either kind: tracked symbols of any identity
