@@ -96,15 +96,17 @@ namespace rangecast {
 /// of one line, " at line L, column N" for text of several.
 class parse_error : public std::invalid_argument {
 public:
+  /// The problem at a column of text of one line.
   parse_error(const std::string& problem, std::size_t column)
       : std::invalid_argument(problem + " at column " + std::to_string(column)), line_(1),
         column_(column) {}
+  /// The problem at a line and column of text of several lines.
   parse_error(const std::string& problem, std::size_t line, std::size_t column)
       : std::invalid_argument(problem + " at line " + std::to_string(line) + ", column " +
                               std::to_string(column)),
         line_(line), column_(column) {}
-  std::size_t line() const noexcept { return line_; }
-  std::size_t column() const noexcept { return column_; }
+  std::size_t line() const noexcept { return line_; }     ///< 1-based; 1 for text of one line
+  std::size_t column() const noexcept { return column_; } ///< 1-based, in bytes
 
 private:
   std::size_t line_, column_;
