@@ -60,6 +60,7 @@ enum class arithmetic {
   raa, ///< reduced_affine<double>: reduced AA, the ray parameter's symbol only
 };
 
+/// The rounding policy, chosen at run time: rounding::outward or rounding::none.
 enum class rounding_mode { outward, none };
 
 /// Where along the ray roots are searched.
@@ -68,6 +69,7 @@ enum class ray_domain {
   far_plane, ///< the paper's [0, T], T the distance to the farthest box corner
 };
 
+/// The arithmetic's name, as the command lines spell it.
 inline const char* to_string(arithmetic a) noexcept {
   switch (a) {
   case arithmetic::ia:
@@ -116,14 +118,18 @@ using beam_settings = detail::beam_settings;
 
 /// A rectangle of a frame's pixels: columns [x0, x1), rows [y0, y1).
 struct pixel_rect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  int width() const noexcept { return x1 - x0; }
-  int height() const noexcept { return y1 - y0; }
+  ///@{
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0; ///< the corners: columns [x0, x1), rows [y0, y1)
+  ///@}
+  int width() const noexcept { return x1 - x0; }  ///< x1 - x0
+  int height() const noexcept { return y1 - y0; } ///< y1 - y0
 };
 
+/// How render() casts a frame: its size, each ray's search, the tile pass
+/// and the threads.
 struct render_options {
-  int width = 512;
-  int height = 512;
+  int width = 512;  ///< the frame's, in pixels
+  int height = 512; ///< the frame's, in pixels
   /// Only these pixels of the width x height frame: the frame returned is
   /// the region's size, its pixels the full frame's, bit for bit (the tile
   /// pass runs the tiles the region cuts whole, as the full frame does).
@@ -134,12 +140,12 @@ struct render_options {
   /// render(h, s, o) only; render<X> uses X. Reduced AA: as few evaluations as
   /// full AA on every Table 1 surface (bench/tables, Table 3), and faster.
   arithmetic arith = arithmetic::raa;
-  root_method method = root_method::pure;
+  root_method method = root_method::pure; ///< how each ray's pieces are processed
   bool narrowing = true; ///< AA's parallelogram (the paper's "AA"; false gives "AA'")
   rounding_mode rounding = rounding_mode::outward; ///< render(h, s, o) only; render<X> uses X's
-  ray_domain domain = ray_domain::box;
-  double tolerance = 1e-4; ///< root tolerance, relative to the box diagonal
-  bool verify = true;      ///< prove hits where it is cheap (see root_options::verify)
+  ray_domain domain = ray_domain::box;             ///< where along each ray roots are searched
+  double tolerance = 1e-4;                         ///< root tolerance, relative to the box diagonal
+  bool verify = true; ///< prove hits where it is cheap (see root_options::verify)
   /// Unproven candidates are searched again at the tolerance times this
   /// before they become a pixel (see root_options::unproven_refinement).
   double unproven_refinement = 1.0 / 64;
@@ -177,6 +183,7 @@ struct render_options {
 /// What the search found for a pixel.
 enum class pixel_status : std::uint8_t { miss, verified, tolerance, resolution, budget };
 
+/// The status's name, for output.
 inline const char* to_string(pixel_status s) noexcept {
   switch (s) {
   case pixel_status::miss:
@@ -193,10 +200,11 @@ inline const char* to_string(pixel_status s) noexcept {
   return "?";
 }
 
+/// What a render did and found: its frame's (or region's) sums.
 struct render_totals {
-  root_stats stats; ///< summed over all pixels
-  std::size_t pixels = 0;
-  std::size_t hits = 0;
+  root_stats stats;                  ///< summed over all pixels
+  std::size_t pixels = 0;            ///< the frame's, or with a region the region's
+  std::size_t hits = 0;              ///< pixels whose status is not miss
   std::size_t status_counts[5] = {}; ///< by pixel_status
   std::size_t singular_normals = 0;  ///< hits where the gradient vanished
   std::size_t beam_evaluations = 0;  ///< chunk inclusions of the tile pass (beams)
@@ -213,7 +221,9 @@ struct render_totals {
 
 /// One rendered image and what it cost; row-major, top row first.
 struct frame {
-  int width = 0, height = 0;
+  ///@{
+  int width = 0, height = 0; ///< in pixels
+  ///@}
   std::vector<glm::vec3> color; ///< linear RGB in [0, 1]
   std::vector<double> depth;    ///< t along the unit ray direction; +inf where missed
   /// Inclusion evaluations per pixel: its ray's (F and G), plus with beams
@@ -223,12 +233,12 @@ struct frame {
   /// For a surface with a tape: the tape instructions run per pixel, shared
   /// out as cost is (summing to totals.instructions); else 0.
   std::vector<float> instructions;
-  std::vector<pixel_status> status;
+  std::vector<pixel_status> status;   ///< what each pixel's search found
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
   /// With beams: 1 + the level of the tile whose front the pixel's search
   /// started from (1: the top tile, 2: a quarter of it, ...); 0 otherwise.
   std::vector<std::uint8_t> beam_level;
-  render_totals totals;
+  render_totals totals; ///< the sums over the pixels, and the time taken
 
   /// The memory a frame takes per pixel, for estimates before a render.
   static constexpr std::size_t bytes_per_pixel = sizeof(glm::vec3) + sizeof(double) +
@@ -239,6 +249,7 @@ struct frame {
 /// A camera's image plane for a width x height image: the frame, set up once,
 /// and the ray through any pixel.
 struct image_plane {
+  /// The plane of camera c for a width x height image.
   image_plane(const camera& c, int width, int height) noexcept
       : forward(glm::normalize(c.target - c.eye)), right(glm::normalize(glm::cross(forward, c.up))),
         up(glm::cross(right, forward)), eye(c.eye), ortho(c.ortho_height > 0),
@@ -269,10 +280,17 @@ struct image_plane {
     return w * (1.0 / std::sqrt(glm::dot(w, w)));
   }
 
+  ///@{
+
+  /// The view's orthonormal frame (right = forward x camera::up, up = right
+  /// x forward, normalized) and the eye.
   glm::dvec3 forward, right, up, eye;
+  ///@}
   bool ortho;  ///< parallel rays from the plane through the eye
   double half; ///< tan of half the vertical field of view; orthographic: half the height
-  int width, height;
+  ///@{
+  int width, height; ///< the image's size, in pixels
+  ///@}
 };
 
 /// The unit direction of the ray through the centre of pixel (i, j).
@@ -288,9 +306,12 @@ inline glm::dvec3 ray_origin(const camera& c, int width, int height, int i, int 
 /// one restriction serves every number type of a root search.
 template <class H>
 struct along_ray {
-  const H& h;
-  glm::dvec3 origin, dir;
+  const H& h; ///< the surface, by reference: an along_ray lasts one search
+  ///@{
+  glm::dvec3 origin, dir; ///< the ray origin + t dir
+  ///@}
 
+  /// f(t), on t's number type.
   template <class V>
   auto operator()(const V& t) const {
     return h(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
@@ -302,24 +323,33 @@ struct along_ray {
 /// the tape shrunk to the piece it was split from.
 template <>
 struct along_ray<tape_ref> {
-  const tape_ref& h;
-  glm::dvec3 origin, dir;
-  // The version of the tape selected, by its level (root_search): state of
-  // one search, as along_ray is.
-  mutable const tape* current = h.code;
-  mutable std::uint32_t level = 0;
-  mutable bool recorded = false;
+  const tape_ref& h; ///< the tape, and its buffers for shrinking (h.pieces)
+  ///@{
+  glm::dvec3 origin, dir; ///< the ray origin + t dir
+  ///@}
 
+  /// @name The version of the tape selected, by its level (root_search)
+  /// State of one search, as along_ray is.
+  ///@{
+  mutable const tape* current = h.code; ///< the tape that version runs
+  mutable std::uint32_t level = 0;      ///< 0: h.code; k > 0: h.pieces->tapes[k]
+  mutable bool recorded = false; ///< h.pieces->record holds what the last recording() decided
+  ///@}
+
+  /// f(t) on the version selected, counting the instructions it runs.
   template <class V>
   auto operator()(const V& t) const {
     if (h.pieces) h.pieces->instructions += current->operations();
     return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z);
   }
+  /// Runs the version of level k from now on.
   void select(std::uint32_t k) const {
     level = k;
     current = k == 0 ? h.code : &h.pieces->tapes[k];
     recorded = false;
   }
+  /// f(t), recording what each min and max decides on t's piece (where the
+  /// version has such choices and shrinking is on).
   template <class V>
   V recording(const V& t) const {
     if (!h.pieces || !h.pieces->shrink || current->choices() == 0) return (*this)(t);
@@ -328,6 +358,8 @@ struct along_ray<tape_ref> {
     return (*current)(origin.x + t * dir.x, origin.y + t * dir.y, origin.z + t * dir.z,
                       h.pieces->record);
   }
+  /// The level of the version shrunk by the last recording(), made on the
+  /// first call after it; the current level if that decided nothing.
   std::uint32_t shrunk_level() const {
     if (!recorded || h.pieces->record.decided == 0) return level;
     recorded = false;
