@@ -105,8 +105,13 @@ public:
                                              " is not finite (a tape's constants are)"));
   }
 
-  // Operands of one constant and one value give the tape's mixed operations
-  // (x + c, c - x, ...): double converts to recorded, and the builder mixes.
+  /// @name Arithmetic and functions: nodes of the tape
+  ///@{
+
+  /// A node of the tape being recorded, or a constant where every operand is
+  /// one. Operands of one constant and one value give the tape's mixed
+  /// operations (x + c, c - x, ...): double converts to recorded, and the
+  /// builder mixes.
   friend recorded operator+(const recorded& a) { return a; }
   friend recorded operator-(const recorded& a) {
     return detail::recording::unary_op(detail::tape_op::neg, a);
@@ -159,16 +164,21 @@ public:
   friend recorded max(const recorded& a, const recorded& b) {
     return detail::recording::binary_op(detail::tape_op::max, a, b);
   }
+  ///@}
 
-  // No comparisons: while f records, x has no value to compare, and a branch
-  // taken now would be fixed into the tape for every x. Deleted rather than
-  // left out, so that `if (x < 0)` fails at this line, not in a list of
-  // candidates. Write the branch as min, max or abs.
+  /// @name No comparisons
+  ///@{
+
+  /// No value to compare while f records: a branch taken now would be fixed
+  /// into the tape for every x. Deleted rather than left out, so that
+  /// `if (x < 0)` fails at this line, not in a list of candidates. Write the
+  /// branch as min, max or abs.
   friend bool operator==(const recorded&, const recorded&) = delete;
   friend bool operator<(const recorded&, const recorded&) = delete;
   friend bool operator<=(const recorded&, const recorded&) = delete;
   friend bool operator>(const recorded&, const recorded&) = delete;
   friend bool operator>=(const recorded&, const recorded&) = delete;
+  ///@}
 
 private:
   friend class detail::recording;
