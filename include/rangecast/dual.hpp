@@ -72,13 +72,15 @@ class dual {
   static_assert(N >= 1 && N <= 8, "dual carries 1 to 8 partials");
 
 public:
-  using value_type = X;
-  using scalar_type = typename detail::scalar_of<X>::type;
-  static constexpr std::size_t partials = N;
+  using value_type = X;                                    ///< the value's and each partial's
+  using scalar_type = typename detail::scalar_of<X>::type; ///< X's floating-point type
+  static constexpr std::size_t partials = N;               ///< how many partials
 
   constexpr dual() = default;
   /// A constant: every partial 0.
   constexpr dual(X value) : v_(value) { d_.fill(X(scalar_type(0))); }
+  /// A constant scalar, for an X that is not one (dual<interval>(2.0)): in
+  /// one conversion, where scalar to X to dual would take two.
   constexpr dual(scalar_type value) requires(!std::same_as<X, scalar_type>) : v_(value) {
     d_.fill(X(scalar_type(0)));
   }
@@ -91,14 +93,17 @@ public:
     return x;
   }
 
-  constexpr const X& value() const noexcept { return v_; }
+  constexpr const X& value() const noexcept { return v_; } ///< f(x)
   /// The derivative (partial 0).
   constexpr const X& derivative() const noexcept { return d_[0]; }
   /// Partial i.
   constexpr const X& partial(std::size_t i) const noexcept { return d_[i]; }
 
-  // ---- arithmetic: the rules of differentiation ----
+  /// @name Arithmetic: the rules of differentiation
+  ///@{
 
+  /// The value as X computes it; each partial by the sum, product or
+  /// quotient rule.
   friend constexpr dual operator+(const dual& x) { return x; }
   friend constexpr dual operator-(const dual& x) {
     return x.map(-x.v_, [](const X& d) { return -d; });
@@ -140,14 +145,21 @@ public:
     return x.map(x.v_ / c, [c](const X& d) { return d / c; });
   }
   friend constexpr dual operator/(scalar_type c, const dual& x) { return dual(c) / x; }
+  ///@}
 
+  ///@{
+
+  /// *this = *this op y.
   dual& operator+=(const dual& y) { return *this = *this + y; }
   dual& operator-=(const dual& y) { return *this = *this - y; }
   dual& operator*=(const dual& y) { return *this = *this * y; }
   dual& operator/=(const dual& y) { return *this = *this / y; }
+  ///@}
 
-  // ---- functions: f(v), and each partial times f'(v) ----
+  /// @name Functions: the chain rule
+  ///@{
 
+  /// f(v), and each partial times f'(v).
   friend constexpr dual sqr(const dual& x) {
     const X slope = scalar_type(2) * x.v_;
     return x.map(sqr(x.v_), [&](const X& d) { return slope * d; });
@@ -192,6 +204,7 @@ public:
     z.v_ = min(x.v_, y.v_);
     return z;
   }
+  /// As min, with the derivative of (x + y + |x - y|) / 2.
   friend dual max(const dual& x, const dual& y) {
     if (detail::is_empty_value(x.v_) || detail::is_empty_value(y.v_)) return dual(max(x.v_, y.v_));
     if (certainly_ge(x.v_, y.v_)) return x;
@@ -200,9 +213,12 @@ public:
     z.v_ = max(x.v_, y.v_);
     return z;
   }
+  ///@}
 
-  // ---- measures and comparisons: of the value ----
+  /// @name Measures and comparisons: of the value
+  ///@{
 
+  /// The value's: the partials take no part.
   friend constexpr auto to_interval(const dual& x) requires(!std::floating_point<X>) {
     return to_interval(x.v_);
   }
@@ -236,6 +252,7 @@ public:
   friend constexpr bool possibly_ge(const dual& x, const dual& y) {
     return possibly_ge(x.v_, y.v_);
   }
+  ///@}
 
 private:
   struct raw_tag {};
