@@ -105,7 +105,7 @@ public:
                                              " is not finite (a tape's constants are)"));
   }
 
-  /// @name Arithmetic and functions: nodes of the tape
+  /// @name Arithmetic: nodes of the tape
   ///@{
 
   /// A node of the tape being recorded, or a constant where every operand is
@@ -128,11 +128,22 @@ public:
   friend recorded operator/(const recorded& a, const recorded& b) {
     return detail::recording::binary_op(detail::tape_op::div, a, b);
   }
+  ///@}
+
+  ///@{
+
+  /// *this = *this op b.
   recorded& operator+=(const recorded& b) { return *this = *this + b; }
   recorded& operator-=(const recorded& b) { return *this = *this - b; }
   recorded& operator*=(const recorded& b) { return *this = *this * b; }
   recorded& operator/=(const recorded& b) { return *this = *this / b; }
+  ///@}
 
+  /// @name Functions: nodes of the tape
+  ///@{
+
+  /// The function's node on the tape being recorded, or a constant for a
+  /// constant operand.
   friend recorded sqr(const recorded& a) {
     return detail::recording::unary_op(detail::tape_op::sqr, a);
   }
