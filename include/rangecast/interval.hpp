@@ -38,8 +38,8 @@ namespace rangecast {
 template <std::floating_point T = double, rounding_policy Rounding = rounding::outward>
 class interval {
 public:
-  using value_type = T;
-  using rounding_type = Rounding;
+  using value_type = T;           ///< the bounds' type
+  using rounding_type = Rounding; ///< how each computed bound is rounded
 
   /// [0, 0].
   constexpr interval() noexcept = default;
@@ -60,10 +60,10 @@ public:
   /// All reals: [-inf, +inf].
   static constexpr interval entire() noexcept { return {-inf, inf, raw}; }
 
-  constexpr T lower() const noexcept { return lo_; }
-  constexpr T upper() const noexcept { return hi_; }
-  constexpr bool is_empty() const noexcept { return lo_ > hi_; }
-  constexpr bool is_entire() const noexcept { return lo_ == -inf && hi_ == inf; }
+  constexpr T lower() const noexcept { return lo_; }             ///< +inf for empty()
+  constexpr T upper() const noexcept { return hi_; }             ///< -inf for empty()
+  constexpr bool is_empty() const noexcept { return lo_ > hi_; } ///< no real value at all
+  constexpr bool is_entire() const noexcept { return lo_ == -inf && hi_ == inf; } ///< [-inf, +inf]
   /// Non-empty with both bounds finite.
   constexpr bool is_bounded() const noexcept { return -inf < lo_ && lo_ <= hi_ && hi_ < inf; }
 
@@ -72,8 +72,12 @@ public:
     return (x.lo_ == y.lo_ && x.hi_ == y.hi_) || (x.is_empty() && y.is_empty());
   }
 
-  // ---- arithmetic: each computed bound goes through Rounding ----
+  /// @name Arithmetic: each computed bound goes through Rounding
+  ///@{
 
+  /// The operation over all values of the operands. Each computed bound is
+  /// rounded by Rounding, so that under rounding::outward the result encloses
+  /// the exact one.
   friend constexpr interval operator+(const interval& x) noexcept { return x; }
   friend RANGECAST_INLINE constexpr interval operator-(const interval& x) noexcept {
     return {-x.hi_, -x.lo_, raw};
@@ -166,13 +170,19 @@ public:
     return x.is_empty() ? empty() : entire(); // 0 or NaN
   }
   friend constexpr interval operator/(T c, const interval& x) noexcept { return interval(c) / x; }
+  ///@}
 
+  ///@{
+
+  /// *this = *this op y.
   constexpr interval& operator+=(const interval& y) noexcept { return *this = *this + y; }
   constexpr interval& operator-=(const interval& y) noexcept { return *this = *this - y; }
   constexpr interval& operator*=(const interval& y) noexcept { return *this = *this * y; }
   constexpr interval& operator/=(const interval& y) noexcept { return *this = *this / y; }
+  ///@}
 
-  // ---- powers ----
+  /// @name Powers
+  ///@{
 
   /// x^2, tight: [-1, 2]^2 = [0, 4], where x*x would give [-2, 4].
   friend RANGECAST_INLINE constexpr interval sqr(const interval& x) noexcept {
@@ -232,8 +242,10 @@ public:
     if (b == 0 && a < 0) return {-inf, -nonnegative_down(T(1) / pow_up(-a, m)), raw};
     return entire(); // 0 interior, or x = [0, 0]
   }
+  ///@}
 
-  // ---- elementary functions ----
+  /// @name Elementary functions
+  ///@{
 
   /// sqrt on the part of x where it is real: [-1, 4] gives [0, 2]; a wholly
   /// negative x gives empty().
@@ -244,6 +256,7 @@ public:
     return {lo, Rounding::up(std::sqrt(x.hi_)), raw};
   }
 
+  /// e^x: the end values, rounded as libm results.
   friend interval exp(const interval& x) noexcept {
     if (x.is_empty()) return x;
     return {std::max(T(0), Rounding::down_libm(std::exp(x.lo_))),
@@ -258,7 +271,9 @@ public:
     return {lo, Rounding::up_libm(std::log(x.hi_)), raw};
   }
 
+  /// sin: the end values, widened to +-1 wherever an extremum may lie inside.
   friend interval sin(const interval& x) noexcept { return trig(x, false); }
+  /// cos, likewise.
   friend interval cos(const interval& x) noexcept { return trig(x, true); }
 
   /// |x|, exact: [-3, 2] gives [0, 3].
@@ -268,18 +283,22 @@ public:
     return {T(0), std::max(-x.lo_, x.hi_), raw};
   }
 
+  /// The least of every pair of values: the bounds' minima.
   friend constexpr interval min(const interval& x, const interval& y) noexcept {
     if (x.is_empty() || y.is_empty()) [[unlikely]]
       return empty(); // the bounds' min would mix the two: [-inf, -inf] from entire
     return {std::min(x.lo_, y.lo_), std::min(x.hi_, y.hi_), raw};
   }
+  /// The greatest of every pair of values: the bounds' maxima.
   friend constexpr interval max(const interval& x, const interval& y) noexcept {
     if (x.is_empty() || y.is_empty()) [[unlikely]]
       return empty();
     return {std::max(x.lo_, y.lo_), std::max(x.hi_, y.hi_), raw};
   }
+  ///@}
 
-  // ---- measures ----
+  /// @name Measures
+  ///@{
 
   /// The midpoint, always inside x: 0 for entire(), the finite end's
   /// neighbourhood (+-max) for half-infinite intervals, NaN for empty().
@@ -305,9 +324,12 @@ public:
     if (x.lo_ == x.hi_) return T(0); // points, [inf, inf] included
     return rounding::outward::up(x.hi_ - x.lo_);
   }
+  ///@}
 
-  // ---- set operations ----
+  /// @name Set operations
+  ///@{
 
+  /// v lies in x.
   friend RANGECAST_INLINE constexpr bool contains(const interval& x, T v) noexcept {
     return x.lo_ <= v && v <= x.hi_;
   }
@@ -315,9 +337,11 @@ public:
   friend constexpr bool contains(const interval& x, const interval& y) noexcept {
     return y.is_empty() || (x.lo_ <= y.lo_ && y.hi_ <= x.hi_);
   }
+  /// The smallest interval that holds x and y: a union, so hull(empty(), y) is y.
   friend RANGECAST_INLINE constexpr interval hull(const interval& x, const interval& y) noexcept {
     return {std::min(x.lo_, y.lo_), std::max(x.hi_, y.hi_), raw};
   }
+  /// The common part of x and y; empty() where they do not meet.
   friend RANGECAST_INLINE constexpr interval intersect(const interval& x,
                                                        const interval& y) noexcept {
     const T lo = std::max(x.lo_, y.lo_), hi = std::min(x.hi_, y.hi_);
@@ -325,10 +349,13 @@ public:
   }
   /// The bridge every number type offers: an interval that encloses it.
   friend constexpr interval to_interval(const interval& x) noexcept { return x; }
+  ///@}
 
-  // ---- comparisons: "certainly" holds for every pair of values, "possibly"
-  // for at least one; there is deliberately no operator< that hides which ----
+  /// @name Comparisons
+  ///@{
 
+  /// The relation: "certainly" for every pair of values, "possibly" for at
+  /// least one. There is deliberately no operator< that hides which.
   friend constexpr bool certainly_lt(const interval& x, const interval& y) noexcept {
     return x.hi_ < y.lo_;
   }
@@ -365,6 +392,7 @@ public:
   friend constexpr bool possibly_ne(const interval& x, const interval& y) noexcept {
     return !certainly_eq(x, y);
   }
+  ///@}
 
 private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
