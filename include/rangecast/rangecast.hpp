@@ -15,6 +15,15 @@
 //   version.hpp                        RANGECAST_VERSION
 #pragma once
 
+// The namespace's own comment, here: without one Doxygen checks no name at
+// namespace scope (free functions, enumerations) for a comment.
+
+/// @namespace rangecast
+/// Everything the library offers; rangecast/rangecast.hpp lists which
+/// header holds what. Nested: surfaces (the paper's Table 1), detail
+/// (internals) and api (the qualified spelling of the shared functions,
+/// scalar.hpp).
+
 #include "affine.hpp"
 #include "dual.hpp"
 #include "expression.hpp"
