@@ -10,7 +10,8 @@
 // the range each variant computed; then the cost of a normal at a hit, by
 // three directional duals or one dual with three partials; then the same
 // surfaces parsed at run time (expression.hpp): the tape interpreter against
-// the compiled call operator, per number type.
+// the compiled call operator, per number type; and the same tapes run once
+// on a packet of N points or segments (packet.hpp), per lane.
 // Limits: one segment, so every branch is perfectly predicted (as for coherent
 // rays); iterations are independent, so an out-of-order CPU overlaps them (this
 // is throughput, not latency); it times evaluation, not root finding (that is
@@ -23,6 +24,7 @@
 #include <rangecast/dual.hpp>
 #include <rangecast/expression.hpp>
 #include <rangecast/interval.hpp>
+#include <rangecast/packet.hpp>
 #include <rangecast/reduced_affine.hpp>
 #include <rangecast/surfaces.hpp>
 
@@ -306,9 +308,8 @@ void bench_tape(benchmark::State& state) {
 }
 
 /// One result as its range (a double as a point), to show both compute the same.
-template <class Number, class Surface, bool Tape>
-std::pair<double, double> tape_range() {
-  const Number r = tape_or_compiled<Number, Surface, Tape>(tape_segment());
+template <class Number>
+std::pair<double, double> range_of_result(const Number& r) {
   if constexpr (std::floating_point<Number>) {
     return {r, r};
   } else {
@@ -317,16 +318,69 @@ std::pair<double, double> tape_range() {
   }
 }
 
+template <class Number, class Surface>
+bool tape_same() {
+  return range_of_result(tape_or_compiled<Number, Surface, false>(tape_segment())) ==
+         range_of_result(tape_or_compiled<Number, Surface, true>(tape_segment()));
+}
+
+// ---- batched: the tape run once on a packet of N lanes (packet.hpp) ----
+// Lane k runs what a row above runs, on a segment of its own: the tape
+// segment's width, the centres spread evenly over its middle half (a double:
+// each centre), so that the N lanes are N different evaluations. Targets,
+// per lane against the compiled equation at one point: 2 on double, 1.3 on
+// interval and reduced AA.
+
+/// Lane k of N: the tape segment shifted by its offset (a double: its centre).
+template <class Number>
+Number lane_t(const ray_segment& s, std::size_t k, std::size_t n) {
+  const double offset = n == 1 ? 0.0 : (s.t_hi - s.t_lo) / 2 * (double(k) / double(n - 1) - 0.5);
+  if constexpr (std::floating_point<Number>)
+    return (s.t_lo + s.t_hi) / 2 + offset;
+  else
+    return segment<Number>(s.t_lo + offset, s.t_hi + offset);
+}
+
+template <class Number, std::size_t N>
+rangecast::packet<Number, N> lanes_t(const ray_segment& s) {
+  rangecast::packet<Number, N> t;
+  for (std::size_t k = 0; k < N; ++k)
+    t[k] = lane_t<Number>(s, k, N);
+  return t;
+}
+
+template <class Number, std::size_t N, class Surface>
+void bench_batch(benchmark::State& state) {
+  ray_segment s = tape_segment();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    auto r = h_at(tape_of<Surface>(), s, lanes_t<Number, N>(s));
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+/// Every lane of the batched tape is the compiled equation on that lane's own
+/// segment, bit for bit (the same range; a double, the same value).
+template <class Number, std::size_t N, class Surface>
+bool batch_same() {
+  const ray_segment& s = tape_segment();
+  const rangecast::packet<Number, N> r = h_at(tape_of<Surface>(), s, lanes_t<Number, N>(s));
+  for (std::size_t k = 0; k < N; ++k)
+    if (range_of_result(r[k]) != range_of_result(h_at(Surface{}, s, lane_t<Number>(s, k, N))))
+      return false;
+  return true;
+}
+
 struct tape_row {
   std::string compiled, tape; // benchmark names
   const char* surface;
   const char* number;
+  std::size_t lanes; // 1: the tape on one number; else on a packet, timed per lane
   std::size_t operations;
   double target;
   void (*run_compiled)(benchmark::State&);
   void (*run_tape)(benchmark::State&);
-  std::pair<double, double> (*range_compiled)();
-  std::pair<double, double> (*range_tape)();
+  bool (*same)();
 };
 
 template <class Number, class Surface>
@@ -336,20 +390,39 @@ tape_row make_tape_row(const char* surface, const char* number, double target) {
           "tape/" + name,
           surface,
           number,
+          1,
           tape_of<Surface>().operations(),
           target,
           bench_tape<Number, Surface, false>,
           bench_tape<Number, Surface, true>,
-          tape_range<Number, Surface, false>,
-          tape_range<Number, Surface, true>};
+          tape_same<Number, Surface>};
+}
+
+/// The batched row beside a row's compiled equation.
+template <class Number, std::size_t N, class Surface>
+tape_row make_batch_row(const char* surface, const char* number, double target) {
+  const std::string name = std::string(surface) + "/" + number;
+  return {"compiled/" + name,
+          "tape/" + name + "/x" + std::to_string(N),
+          surface,
+          number,
+          N,
+          tape_of<Surface>().operations(),
+          target,
+          bench_tape<Number, Surface, false>,
+          bench_batch<Number, N, Surface>,
+          batch_same<Number, N, Surface>};
 }
 
 template <class Surface>
 void add_tape_rows(std::vector<tape_row>& rows, const char* surface) {
-  rows.push_back(make_tape_row<rangecast::interval<double>, Surface>(surface, "interval", 1.5));
-  rows.push_back(
-      make_tape_row<rangecast::reduced_affine<double>, Surface>(surface, "reduced", 1.5));
+  using rangecast::interval, rangecast::reduced_affine;
+  rows.push_back(make_tape_row<interval<double>, Surface>(surface, "interval", 1.5));
+  rows.push_back(make_batch_row<interval<double>, 8, Surface>(surface, "interval", 1.3));
+  rows.push_back(make_tape_row<reduced_affine<double>, Surface>(surface, "reduced", 1.5));
+  rows.push_back(make_batch_row<reduced_affine<double>, 8, Surface>(surface, "reduced", 1.3));
   rows.push_back(make_tape_row<double, Surface>(surface, "double", 2.0));
+  rows.push_back(make_batch_row<double, 16, Surface>(surface, "double", 2.0));
 }
 
 const std::vector<tape_row>& tape_rows() {
@@ -435,21 +508,25 @@ void print_tape_summary(const summary_reporter& rep) {
     if (!header) {
       std::printf(
           "\ntapes: each equation parsed (expression.hpp) beside its compiled call operator, "
-          "on the segment above (a double: at its midpoint)\n");
-      std::printf("%-9s %-9s %4s %12s %6s %9s %6s %6s %6s  %s\n", "equation", "number", "ops",
-                  "compiled ns", "cv", "tape ns", "cv", "ratio", "target", "same result");
+          "on the segment above (a double: at its midpoint); lanes > 1: the tape run once on a "
+          "packet of that many segments or points (packet.hpp), tape ns per lane\n");
+      std::printf("%-9s %-9s %5s %4s %12s %6s %9s %6s %6s %6s %4s  %s\n", "equation", "number",
+                  "lanes", "ops", "compiled ns", "cv", "tape ns", "cv", "ratio", "target", "met",
+                  "same result");
       header = true;
     }
-    const double compiled = rep.median_ns.at(row.compiled), tape = rep.median_ns.at(row.tape);
+    const double compiled = rep.median_ns.at(row.compiled),
+                 tape = rep.median_ns.at(row.tape) / double(row.lanes);
     const auto cv = [&](const std::string& name) {
       char text[16] = "-";
       if (rep.cv.count(name)) std::snprintf(text, sizeof text, "%.1f%%", 100 * rep.cv.at(name));
       return std::string(text);
     };
-    const bool same = row.range_compiled() == row.range_tape();
-    std::printf("%-9s %-9s %4zu %12.2f %6s %9.2f %6s %6.2f %6.1f  %s\n", row.surface, row.number,
-                row.operations, compiled, cv(row.compiled).c_str(), tape, cv(row.tape).c_str(),
-                tape / compiled, row.target, same ? "yes" : "no");
+    const double ratio = tape / compiled;
+    std::printf("%-9s %-9s %5zu %4zu %12.2f %6s %9.2f %6s %6.2f %6.1f %4s  %s\n", row.surface,
+                row.number, row.lanes, row.operations, compiled, cv(row.compiled).c_str(), tape,
+                cv(row.tape).c_str(), ratio, row.target, ratio <= row.target ? "yes" : "no",
+                row.same() ? "yes" : "no");
   }
 }
 
@@ -477,8 +554,9 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("normal/3-duals", bench_normal<1>);
   benchmark::RegisterBenchmark("normal/gradient", bench_normal<3>);
   // Each tape beside its compiled equation, so that both see the same machine state.
+  // A batched row follows its number's row, and shares its compiled equation.
   for (const tape_row& row : tape_rows()) {
-    benchmark::RegisterBenchmark(row.compiled.c_str(), row.run_compiled);
+    if (row.lanes == 1) benchmark::RegisterBenchmark(row.compiled.c_str(), row.run_compiled);
     benchmark::RegisterBenchmark(row.tape.c_str(), row.run_tape);
   }
   summary_reporter reporter;
