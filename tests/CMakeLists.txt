@@ -19,6 +19,7 @@ set(rangecast_test_files
   qualified_calls_test       2
   affine_test                2
   dual_test                  2
+  packet_test                2
   io_test                    1
   headers_test               1
   shared_api_interval_test   10
@@ -65,7 +66,7 @@ set(RANGECAST_TEST_SCOPE all CACHE STRING
   "all; numbers: the number types' tests; renders: those that render with the catalog; without-renders: the others")
 set_property(CACHE RANGECAST_TEST_SCOPE PROPERTY STRINGS all numbers renders without-renders)
 set(rangecast_number_tests rounding_test interval_known_test interval_edge_test interval_itf1788_test
-  interval_random_test empty_set_test qualified_calls_test affine_test dual_test io_test headers_test shared_api_interval_test
+  interval_random_test empty_set_test qualified_calls_test affine_test dual_test packet_test io_test headers_test shared_api_interval_test
   shared_api_affine_test shared_api_affine_wide_test shared_api_dual_test shared_api_reduced_test
   roots_narrow_test)
 set(rangecast_render_tests raycast_catalog_test raycast_beam_test expression_render_test)
