@@ -32,6 +32,7 @@
 #include <limits>
 #include <new>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "scalar.hpp"
@@ -135,17 +136,27 @@ struct tape_instruction {
 };
 
 /// A tape's slots for one evaluation: on the stack while they fit in 8 KiB,
-/// else on the heap. Only the slots the tape uses are constructed. (Not
-/// std::uninitialized_default_construct_n: <memory> brings <ostream>.)
+/// else on the heap. Only the slots the tape uses are constructed, and not
+/// even those where X needs no constructor to live (trivially copyable and
+/// destructible, as double, interval and packets of them are: the buffer
+/// holds such objects from its start, C++20's implicit object creation):
+/// every slot is written before it is read, and a packet's default
+/// constructor zeroes all its lanes, a third of a packet<double, 16>
+/// evaluation of a short tape. (Not std::uninitialized_default_construct_n:
+/// <memory> brings <ostream>.)
 template <class X>
 class tape_slots {
 public:
   static constexpr std::size_t inline_capacity = 8192 / sizeof(X);
+  static constexpr bool unconstructed = std::is_trivially_copy_constructible_v<X> &&
+                                        std::is_trivially_copy_assignable_v<X> &&
+                                        std::is_trivially_destructible_v<X>;
 
   explicit tape_slots(std::size_t n) : n_(n) {
     if (n <= inline_capacity) {
-      for (std::size_t k = 0; k < n; ++k)
-        ::new (static_cast<void*>(buffer_.data() + k * sizeof(X))) X;
+      if constexpr (!unconstructed)
+        for (std::size_t k = 0; k < n; ++k)
+          ::new (static_cast<void*>(buffer_.data() + k * sizeof(X))) X;
       data_ = std::launder(reinterpret_cast<X*>(buffer_.data()));
     } else {
       heap_.resize(n);
@@ -153,9 +164,10 @@ public:
     }
   }
   ~tape_slots() {
-    if (heap_.empty())
-      for (std::size_t k = 0; k < n_; ++k)
-        data_[k].~X();
+    if constexpr (!unconstructed)
+      if (heap_.empty())
+        for (std::size_t k = 0; k < n_; ++k)
+          data_[k].~X();
   }
   tape_slots(const tape_slots&) = delete;
   tape_slots& operator=(const tape_slots&) = delete;
