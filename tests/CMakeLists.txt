@@ -19,7 +19,7 @@ set(rangecast_test_files
   qualified_calls_test       2
   affine_test                2
   dual_test                  2
-  packet_test                2
+  packet_test                4
   io_test                    1
   headers_test               1
   shared_api_interval_test   10

@@ -635,6 +635,17 @@ TEST_CASE("packet: lanes are read and written by []; constants fill every lane",
   static_assert(packet<double, 16>::lanes == 16);
   static_assert(std::is_same_v<packet<d3, 2>::scalar_type, double>);
   static_assert(std::is_same_v<packet<iv, 2>::value_type, iv>);
+  // Packets of trivially copyable numbers are trivially copyable, so that a
+  // tape's slots of them need no constructor (tape.hpp); full AA's copies
+  // are its own, and its slots are constructed.
+  static_assert(std::is_trivially_copyable_v<packet<double, 16>> &&
+                std::is_trivially_copyable_v<packet<iv, 8>> &&
+                std::is_trivially_copyable_v<packet<ra, 8>> &&
+                std::is_trivially_copyable_v<packet<d3, 4>>);
+  static_assert(detail::tape_slots<packet<double, 16>>::unconstructed &&
+                detail::tape_slots<packet<iv, 8>>::unconstructed &&
+                detail::tape_slots<packet<ra, 8>>::unconstructed &&
+                !detail::tape_slots<packet<aa, 2>>::unconstructed);
   static_assert(tape_number<packet<double, 4>> && tape_number<packet<iv, 8>> &&
                 tape_number<packet<aa, 2>> && tape_number<packet<ra, 8>> &&
                 tape_number<packet<d3, 4>>);
