@@ -37,25 +37,35 @@ struct packet_scalar<X> {
 
 } // namespace detail
 
+/// N values of the number type X, every operation of the shared API on all
+/// of them, each lane computing exactly what X alone computes.
 template <class X, std::size_t N>
 class packet {
   static_assert(N >= 1, "a packet has at least one lane");
 
 public:
-  using value_type = X;
+  using value_type = X; ///< the type of one lane
+  /// The constants' type: X's innermost value type (double for interval<double>).
   using scalar_type = typename detail::packet_scalar<X>::type;
-  static constexpr std::size_t lanes = N;
+  static constexpr std::size_t lanes = N; ///< the number of lanes
 
   /// Every lane X() (0 for double).
   constexpr packet() : v_{} {}
   /// Every lane x.
   constexpr packet(const X& x) { v_.fill(x); }
+  /// Every lane the constant c, as X(c).
   constexpr packet(scalar_type c) requires(!std::same_as<X, scalar_type>) { v_.fill(X(c)); }
 
+  /// Lane i.
   constexpr X& operator[](std::size_t i) noexcept { return v_[i]; }
+  /// Lane i.
   constexpr const X& operator[](std::size_t i) const noexcept { return v_[i]; }
 
   // Each operation, lane by lane: `map` for one operand, `zip` for two.
+  /// @name Arithmetic, lane by lane (with a constant: X's own mixed operation)
+  ///@{
+
+  /// The operation on each lane.
   friend constexpr packet operator+(const packet& a) { return a; }
   friend constexpr packet operator-(const packet& a) {
     return map(a, [](const X& x) { return -x; });
@@ -98,11 +108,23 @@ public:
   friend constexpr packet operator/(scalar_type c, const packet& a) {
     return map(a, [c](const X& x) { return c / x; });
   }
+  ///@}
+
+  /// @name Compound assignment
+  ///@{
+
+  /// *this = *this op b.
   packet& operator+=(const packet& b) { return *this = *this + b; }
   packet& operator-=(const packet& b) { return *this = *this - b; }
   packet& operator*=(const packet& b) { return *this = *this * b; }
   packet& operator/=(const packet& b) { return *this = *this / b; }
 
+  ///@}
+
+  /// @name Functions, lane by lane
+  ///@{
+
+  /// The function of each lane.
   friend constexpr packet sqr(const packet& a) {
     return map(a, [](const X& x) { return sqr(x); });
   }
@@ -143,6 +165,7 @@ public:
   friend packet max(const packet& a, const packet& b) {
     return zip(a, b, [](const X& x, const X& y) { return max(x, y); });
   }
+  ///@}
 
 private:
   struct unset_tag {};

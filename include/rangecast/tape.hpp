@@ -342,8 +342,9 @@ struct tape_pieces {
 /// its searches, so that a shrunk tape costs no copy. With `pieces` set, a
 /// root search along a ray shrinks it further per piece (along_ray).
 struct tape_ref {
-  const tape* code;
+  const tape* code;                      ///< the tape called
   detail::tape_pieces* pieces = nullptr; ///< also counts the instructions run
+  /// The tape on (x, y, z), counted in pieces.
   template <tape_number X>
   X operator()(const X& x, const X& y, const X& z) const {
     if (pieces) pieces->instructions += code->operations();
