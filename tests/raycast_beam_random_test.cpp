@@ -239,13 +239,6 @@ TEST_CASE("with beams, any thread count gives the same frame", "[raycast][beams]
     o.threads = threads;
     const frame f = render<reduced_affine<double>>(h, s, o);
     INFO(threads << " threads");
-    CHECK(same_bytes(f.color, one.color));
-    CHECK(same_bytes(f.depth, one.depth));
-    CHECK(same_bytes(f.cost, one.cost));
-    CHECK(same_bytes(f.status, one.status));
-    CHECK(same_bytes(f.singular, one.singular));
-    CHECK(same_bytes(f.beam_level, one.beam_level));
-    CHECK(same_stats(f.totals.stats, one.totals.stats));
-    CHECK(f.totals.beam_evaluations == one.totals.beam_evaluations);
+    check_same_frame(f, one);
   }
 }

@@ -142,12 +142,7 @@ TEST_CASE("any thread count gives the same frame", "[raycast][threads]") {
     INFO(threads << " threads");
     o.threads = threads;
     const frame f = examples::render_catalog(t.name, o, rounding_mode::outward);
-    CHECK(same_bytes(f.color, one.color));
-    CHECK(same_bytes(f.depth, one.depth));
-    CHECK(same_bytes(f.cost, one.cost));
-    CHECK(same_bytes(f.status, one.status));
-    CHECK(same_bytes(f.singular, one.singular));
-    CHECK(same_stats(f.totals.stats, one.totals.stats));
+    check_same_frame(f, one);
   }
 }
 

@@ -18,22 +18,6 @@
 
 namespace {
 
-/// Every plane and total of a and b, byte for byte (the times aside).
-void check_same_frame(const frame& a, const frame& b) {
-  CHECK(same_bytes(a.depth, b.depth));
-  CHECK(same_bytes(a.color, b.color));
-  CHECK(same_bytes(a.status, b.status));
-  CHECK(same_bytes(a.cost, b.cost));
-  CHECK(same_bytes(a.instructions, b.instructions));
-  CHECK(same_bytes(a.singular, b.singular));
-  CHECK(same_bytes(a.beam_level, b.beam_level));
-  CHECK(same_stats(a.totals.stats, b.totals.stats));
-  CHECK(a.totals.hits == b.totals.hits);
-  CHECK(a.totals.singular_normals == b.totals.singular_normals);
-  CHECK(a.totals.beam_evaluations == b.totals.beam_evaluations);
-  CHECK(a.totals.instructions == b.totals.instructions);
-}
-
 render_options with_packets(render_options o, bool packets) {
   o.packets = packets;
   return o;
