@@ -25,7 +25,6 @@
 // not be mixed (their symbol counters are separate).
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -35,6 +34,7 @@
 #include <limits>
 #include <utility>
 
+#include "detail/forms.hpp"
 #include "detail/linearize.hpp"
 #include "interval.hpp"
 
@@ -95,7 +95,15 @@ private:
 template <std::floating_point T = double, std::size_t N = 16,
           rounding_policy Rounding = rounding::outward,
           approximation_policy Approx = approx::chebyshev>
-class affine {
+class affine : public detail::forms::common<affine<T, N, Rounding, Approx>, T, Rounding, Approx> {
+  // The base, shared with reduced_affine (so that this head and the type names
+  // below read alike), holds every function and comparison built from the
+  // operations below (c + x, c / x, x / y, pow, sqrt, ..., min, max,
+  // to_interval, certainly_lt, ...) and the rounding helpers.
+  using common = detail::forms::common<affine, T, Rounding, Approx>;
+  friend common;
+  using common::eps, common::floor_error, common::inf, common::unary, common::with_error;
+
   static_assert(N >= 1 && N <= 4096, "capacity N must be in [1, 4096]");
 
 public:
@@ -115,7 +123,8 @@ public:
   // and most hold a handful of terms. Small capacities copy whole.
   constexpr affine(const affine&) noexcept requires(N <= 4) = default;
   constexpr affine& operator=(const affine&) noexcept requires(N <= 4) = default;
-  affine(const affine& o) noexcept requires(N > 4) : x0_(o.x0_), d_(o.d_), abs_(o.abs_), n_(o.n_) {
+  affine(const affine& o) noexcept requires(N > 4)
+      : common(o), x0_(o.x0_), d_(o.d_), abs_(o.abs_), n_(o.n_) {
     copy_terms(o);
   }
   affine& operator=(const affine& o) noexcept requires(N > 4) {
@@ -177,19 +186,8 @@ public:
     return bound<N + 4>(r);
   }
 
-  /// The range [x0 - r, x0 + r]: the bridge to interval. Non-finite parts give
-  /// entire(), the empty form gives empty().
-  friend constexpr interval_type to_interval(const affine& x) noexcept {
-    if (x.d_ < 0) return interval_type::empty();
-    const T r = x.radius();
-    if (!(r < inf && std::abs(x.x0_) < inf)) return interval_type::entire();
-    if (r == 0) return interval_type(x.x0_); // no noise: the value is x0 exactly
-    return interval_type(Rounding::down(x.x0_ - r), Rounding::up(x.x0_ + r));
-  }
-
   // ---- affine operations: exact up to rounding, no new symbol ----
 
-  friend constexpr affine operator+(const affine& x) noexcept { return x; }
   friend constexpr affine operator-(const affine& x) noexcept {
     affine z = x.with_terms([](T c) { return -c; });
     z.x0_ = -x.x0_;
@@ -210,9 +208,6 @@ public:
     z.copy_terms(x);
     return z;
   }
-  friend affine operator+(T c, const affine& x) noexcept { return x + c; }
-  friend affine operator-(const affine& x, T c) noexcept { return x + (-c); }
-  friend affine operator-(T c, const affine& x) noexcept { return (-x) + c; }
 
   friend affine operator*(const affine& x, T c) noexcept { return scale<false>(x, c); }
   friend affine operator*(T c, const affine& x) noexcept { return scale<false>(x, c); }
@@ -220,14 +215,8 @@ public:
     if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
-  friend affine operator/(T c, const affine& x) noexcept { return inverse(x) * c; }
 
-  affine& operator+=(const affine& y) noexcept { return *this = *this + y; }
-  affine& operator-=(const affine& y) noexcept { return *this = *this - y; }
-  affine& operator*=(const affine& y) noexcept { return *this = *this * y; }
-  affine& operator/=(const affine& y) noexcept { return *this = *this / y; }
-
-  // ---- multiplication and division ----
+  // ---- multiplication (x / y is common's, x * (1 / y)) ----
 
   /// x*y with the tighter O(n) rule: for shared symbols e_i^2 lies in [0, 1],
   /// so sum x_i y_i e_i^2 = sum x_i y_i / 2 +- sum |x_i y_i| / 2, and the
@@ -267,9 +256,7 @@ public:
     return z;
   }
 
-  friend affine operator/(const affine& x, const affine& y) noexcept { return x * inverse(y); }
-
-  // ---- powers ----
+  // ---- the square (common's pow squares with it) ----
 
   /// x^2. Chebyshev (the default): the quadratic part (sum x_i e_i)^2 lies in
   /// [0, r^2], so x0^2 + r^2/2 + 2 x0 sum x_i e_i +- r^2/2. Never x*x, whose
@@ -283,124 +270,11 @@ public:
       return square(x);
   }
 
-  /// x^n by repeated squaring on sqr (so even powers use the one-sided square
-  /// rule); negative n through 1/x. pow(x, 0) = 1.
-  friend affine pow(const affine& x, int n) noexcept {
-    if (x.is_empty_form()) return empty(); // pow(empty, 0) too
-    if (n >= 0) return power(x, unsigned(n));
-    return inverse(power(x, 0u - unsigned(n)));
-  }
-
-  // ---- elementary functions: alpha*x + zeta +- delta on the range [a, b] ----
-
-  /// sqrt on the part of the range where it is real; empty() if none is.
-  friend affine sqrt(const affine& x) noexcept {
-    return unary(
-        x, [](const interval_type& iv) { return sqrt(iv); },
-        [](T a, T b) { return detail::sqrt_line<interval_type, Approx>(std::max(a, T(0)), b); },
-        T(0));
-  }
-
-  friend affine exp(const affine& x) noexcept {
-    return unary(
-        x, [](const interval_type& iv) { return exp(iv); },
-        [](T a, T b) { return detail::exp_line<interval_type, Approx>(a, b); });
-  }
-
-  /// log on the part of the range where it is real; empty() if none is, and
-  /// entire() when the range reaches 0 (log is unbounded there).
-  friend affine log(const affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty() || !(iv.upper() > 0)) return empty();
-    if (!(iv.lower() > 0)) return entire();
-    return unary(
-        x, [](const interval_type& v) { return log(v); },
-        [](T a, T b) { return detail::log_line<interval_type, Approx>(a, b); });
-  }
-
-  friend affine sin(const affine& x) noexcept {
-    return trig(x, [](const interval_type& v) { return sin(v); });
-  }
-  friend affine cos(const affine& x) noexcept {
-    return trig(x, [](const interval_type& v) { return cos(v); });
-  }
-
-  /// |x|: x or -x when the sign is certain; across zero, Chebyshev uses the
-  /// secant (|x| - alpha x lies in [0, r(a)]), min_range the constant slope 0.
-  friend affine abs(const affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.lower() >= 0) return x;
-    if (iv.upper() <= 0) return -x;
-    return unary(
-        x, [](const interval_type& v) { return abs(v); },
-        [](T a, T b) { return detail::abs_line<interval_type, Approx>(a, b); });
-  }
-
-  /// min and max keep correlation: min(x, y) = (x + y - |x - y|) / 2.
-  friend affine min(const affine& x, const affine& y) noexcept {
-    if (x.is_empty_form() || y.is_empty_form()) return empty();
-    if (certainly_le(x, y)) return x;
-    if (certainly_le(y, x)) return y;
-    return (x + y - abs(x - y)) * T(0.5);
-  }
-  friend affine max(const affine& x, const affine& y) noexcept {
-    if (x.is_empty_form() || y.is_empty_form()) return empty();
-    if (certainly_ge(x, y)) return x;
-    if (certainly_ge(y, x)) return y;
-    return (x + y + abs(x - y)) * T(0.5);
-  }
-
-  // ---- measures and comparisons, through the range ----
-
-  friend constexpr T mid(const affine& x) noexcept { return mid(to_interval(x)); }
-  friend constexpr T rad(const affine& x) noexcept { return rad(to_interval(x)); }
-  friend constexpr T width(const affine& x) noexcept { return width(to_interval(x)); }
-  friend constexpr bool contains(const affine& x, T v) noexcept {
-    return contains(to_interval(x), v);
-  }
-
-  // Comparing two forms looks at the range of x - y, so shared symbols count:
-  // x < x + 1 is certain even when x is wide.
-  friend bool certainly_lt(const affine& x, const affine& y) noexcept {
-    return to_interval(x - y).upper() < 0;
-  }
-  friend bool certainly_le(const affine& x, const affine& y) noexcept {
-    return to_interval(x - y).upper() <= 0;
-  }
-  friend bool certainly_gt(const affine& x, const affine& y) noexcept {
-    return to_interval(x - y).lower() > 0;
-  }
-  friend bool certainly_ge(const affine& x, const affine& y) noexcept {
-    return to_interval(x - y).lower() >= 0;
-  }
-  friend bool certainly_eq(const affine& x, const affine& y) noexcept {
-    const interval_type d = to_interval(x - y);
-    return d.lower() == 0 && d.upper() == 0;
-  }
-  friend bool certainly_ne(const affine& x, const affine& y) noexcept { return !possibly_eq(x, y); }
-  friend bool possibly_lt(const affine& x, const affine& y) noexcept { return !certainly_ge(x, y); }
-  friend bool possibly_le(const affine& x, const affine& y) noexcept { return !certainly_gt(x, y); }
-  friend bool possibly_gt(const affine& x, const affine& y) noexcept { return !certainly_le(x, y); }
-  friend bool possibly_ge(const affine& x, const affine& y) noexcept { return !certainly_lt(x, y); }
-  friend bool possibly_eq(const affine& x, const affine& y) noexcept {
-    return contains(to_interval(x - y), T(0));
-  }
-  friend bool possibly_ne(const affine& x, const affine& y) noexcept { return !certainly_eq(x, y); }
-
 private:
-  static constexpr T inf = std::numeric_limits<T>::infinity();
-  static constexpr T eps = std::numeric_limits<T>::epsilon();
-
   // The operations build one named result z and return it on every path,
   // their rare empty paths included (z = empty(); return z;): with a second
   // returned object GCC builds z on the stack and copies every result out
   // (Mitchell, N = 16: about a fifth of an evaluation).
-  static constexpr affine with_error(T d) noexcept {
-    affine z;
-    z.d_ = d;
-    return z;
-  }
-  constexpr bool is_empty_form() const noexcept { return d_ < 0; }
 
   /// center + radius * s into a form that is still 0 (built in place: no copy).
   void set(T center, T radius, noise_symbol s) noexcept {
@@ -473,28 +347,14 @@ private:
     return z;
   }
 
-  /// x^m by the binary method on sqr, recursively so that every
-  /// intermediate is a returned value (no copies of the term arrays).
-  static affine power(const affine& x, unsigned m) noexcept {
-    switch (m) {
-    case 0:
-      return affine(T(1));
-    case 1:
-      return x;
-    case 2:
-      return sqr(x);
-    case 3:
-      return x * sqr(x);
-    default:
-      return m % 2 == 0 ? sqr(power(x, m / 2)) : x * sqr(power(x, m / 2));
-    }
-  }
-
   /// Error terms are summed in round-to-nearest from non-negative parts, with
   /// fewer than K - 1 roundings, so they fall short of the exact sum by less
   /// than a relative (K - 1) u. One multiplication by 1 + K eps, itself
   /// rounded to nearest, lifts them above it: a bound, where a next_up per
-  /// step would cost five times as much. 0 stays exactly 0.
+  /// step would cost five times as much. 0 stays exactly 0. Each form has
+  /// its own, the same as reduced_affine's: shared (one function for both
+  /// forms, or common's through a forwarder) GCC inlines it differently, and
+  /// the evaluations and the ray casters compile to other code.
   template <std::size_t K>
   static constexpr T bound(T v) noexcept {
     if constexpr (Rounding::encloses)
@@ -502,11 +362,6 @@ private:
     else
       return v;
   }
-  /// The absolute error of a product that underflows is at most half the
-  /// smallest subnormal; the bound uses the smallest normal number instead:
-  /// far too big to matter, and no subnormal operand, which some CPUs
-  /// handle in microcode a hundred times slower (with FMA, on every add).
-  static constexpr T floor_error = std::numeric_limits<T>::min();
 
   /// Appends e (a bound) to the form: a fresh symbol while there is room
   /// (full AA), else into the condensed term (reduced AA).
@@ -624,7 +479,9 @@ private:
   }
 
   /// x * c, or x / c (dividing each coefficient rounds once, where
-  /// multiplying by a rounded 1/c would round twice).
+  /// multiplying by a rounded 1/c would round twice). The center and d are
+  /// reduced_affine's rule to the letter; the terms and the empty path (one
+  /// named result, above) are each form's own, so the rule is in both.
   template <bool Divide>
   static affine scale(const affine& x, T c) noexcept {
     affine z;
@@ -654,25 +511,6 @@ private:
     return z;
   }
 
-  /// f(x) ~ alpha x + residual on the operand's range; falls back to IA's
-  /// range on one fresh symbol when the range is unbounded or the
-  /// linearization is not finite. `domain_floor` clips the range from below
-  /// (sqrt's domain); below it the function has no real value.
-  template <class IntervalF, class Linearize>
-  static affine unary(const affine& x, IntervalF interval_f, Linearize linearize,
-                      T domain_floor = -inf) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty() || iv.upper() < domain_floor) return empty();
-    if (!iv.is_bounded()) return from_range(interval_f(iv));
-    if (iv.lower() < domain_floor) ++detail::domain_clips;
-    const T a = std::max(iv.lower(), domain_floor), b = iv.upper();
-    if (a == b) return from_range(interval_f(interval_type(a)));
-    const detail::linearization<interval_type> lin = linearize(a, b);
-    if (!(std::abs(lin.alpha) < inf) || !lin.residual.is_bounded())
-      return from_range(interval_f(iv));
-    return linear_plus(x, lin.alpha, lin.residual);
-  }
-
   /// alpha x + residual, the residual's radius on a fresh symbol.
   static affine linear_plus(const affine& x, T alpha, const interval_type& residual) noexcept {
     if (alpha == 0) return from_range(residual);
@@ -697,28 +535,6 @@ private:
     return z;
   }
 
-  /// 1/x: convex on a positive range, odd. entire() across zero.
-  static affine inverse(const affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty()) return empty();
-    if (iv.lower() <= 0 && iv.upper() >= 0) return entire();
-    if (iv.upper() < 0) return -inverse(-x);
-    return unary(
-        x, [](const interval_type& v) { return T(1) / v; },
-        [](T a, T b) { return detail::inverse_line<interval_type, Approx>(a, b); });
-  }
-
-  /// sin and cos: the Chebyshev secant where it beats IA's range, else that range.
-  template <class IntervalF>
-  static affine trig(const affine& x, IntervalF interval_f) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty()) return empty();
-    const interval_type ia = interval_f(iv);
-    if (const auto lin = detail::trig_line<interval_type, Approx>(iv, ia, interval_f))
-      return linear_plus(x, lin->alpha, lin->residual);
-    return from_range(ia);
-  }
-
   T x0_ = 0;
   T d_ = 0;   // the condensed term, a bound
   T abs_ = 0; // sum |c_i| in round-to-nearest, so radius() is O(1)
@@ -730,7 +546,8 @@ private:
   std::array<stored_term, N> t_; // sorted by id; only the first n_ are set
 };
 
-/// Satisfied by every affine<T, N, R, A>.
+/// Satisfied by every affine<T, N, R, A> (reduced_affine_number: the same
+/// test on reduced_affine, whose parameters are named differently).
 template <class X>
 concept affine_number = requires {
   typename X::value_type;

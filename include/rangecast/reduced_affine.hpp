@@ -18,13 +18,13 @@
 // computations whose symbol k means different things must not be mixed.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <limits>
 
+#include "detail/forms.hpp"
 #include "detail/linearize.hpp"
 #include "interval.hpp"
 
@@ -41,7 +41,16 @@ namespace rangecast {
 template <std::floating_point T = double, std::size_t K = 1,
           rounding_policy Rounding = rounding::outward,
           approximation_policy Approx = approx::chebyshev>
-class reduced_affine {
+class reduced_affine
+    : public detail::forms::common<reduced_affine<T, K, Rounding, Approx>, T, Rounding, Approx> {
+  // The base, shared with affine (so that this head and the type names
+  // below read alike), holds every function and comparison built from the
+  // operations below (c + x, c / x, x / y, pow, sqrt, ..., min, max,
+  // to_interval, certainly_lt, ...) and the rounding helpers.
+  using common = detail::forms::common<reduced_affine, T, Rounding, Approx>;
+  friend common;
+  using common::eps, common::floor_error, common::inf, common::unary, common::with_error;
+
   static_assert(K >= 1 && K <= 8, "reduced_affine tracks 1 to 8 symbols");
 
 public:
@@ -99,18 +108,8 @@ public:
     return bound<K + 2>(r);
   }
 
-  /// The range [x0 - r, x0 + r]: the bridge to interval.
-  friend constexpr interval_type to_interval(const reduced_affine& x) noexcept {
-    if (x.d_ < 0) return interval_type::empty();
-    const T r = x.radius();
-    if (!(r < inf && std::abs(x.x0_) < inf)) return interval_type::entire();
-    if (r == 0) return interval_type(x.x0_);
-    return interval_type(Rounding::down(x.x0_ - r), Rounding::up(x.x0_ + r));
-  }
-
   // ---- affine operations: exact up to rounding ----
 
-  friend constexpr reduced_affine operator+(const reduced_affine& x) noexcept { return x; }
   friend constexpr reduced_affine operator-(const reduced_affine& x) noexcept {
     reduced_affine z;
     z.x0_ = -x.x0_;
@@ -135,13 +134,6 @@ public:
     if constexpr (Rounding::encloses) z.d_ = bound<3>(x.d_ + eps * std::abs(z.x0_));
     return z;
   }
-  friend constexpr reduced_affine operator+(T c, const reduced_affine& x) noexcept { return x + c; }
-  friend constexpr reduced_affine operator-(const reduced_affine& x, T c) noexcept {
-    return x + (-c);
-  }
-  friend constexpr reduced_affine operator-(T c, const reduced_affine& x) noexcept {
-    return (-x) + c;
-  }
   friend RANGECAST_INLINE constexpr reduced_affine operator*(const reduced_affine& x,
                                                              T c) noexcept {
     return scale<false>(x, c);
@@ -154,12 +146,6 @@ public:
     if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
-  friend reduced_affine operator/(T c, const reduced_affine& x) noexcept { return inverse(x) * c; }
-
-  reduced_affine& operator+=(const reduced_affine& y) noexcept { return *this = *this + y; }
-  reduced_affine& operator-=(const reduced_affine& y) noexcept { return *this = *this - y; }
-  reduced_affine& operator*=(const reduced_affine& y) noexcept { return *this = *this * y; }
-  reduced_affine& operator/=(const reduced_affine& y) noexcept { return *this = *this / y; }
 
   // ---- multiplication ----
 
@@ -192,11 +178,7 @@ public:
     return z;
   }
 
-  friend reduced_affine operator/(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return x * inverse(y);
-  }
-
-  // ---- powers ----
+  // ---- the square (common's pow squares with it) ----
 
   /// x^2. Chebyshev (the default): the quadratic part (sum x_k e_k + d)^2
   /// lies in [0, r^2], so x0^2 + r^2/2 + 2 x0 sum x_k e_k +- r^2/2 (and
@@ -227,129 +209,7 @@ public:
     }
   }
 
-  /// x^n by repeated squaring on sqr (even powers use the one-sided square
-  /// rule); negative n through 1/x. pow(x, 0) = 1.
-  friend constexpr reduced_affine pow(const reduced_affine& x, int n) noexcept {
-    if (x.is_empty_form()) return empty(); // pow(empty, 0) too
-    if (n >= 0) return power(x, unsigned(n));
-    return inverse(power(x, 0u - unsigned(n)));
-  }
-
-  // ---- elementary functions: alpha*x + zeta +- delta on the range [a, b] ----
-
-  /// sqrt on the part of the range where it is real; empty() if none is.
-  friend reduced_affine sqrt(const reduced_affine& x) noexcept {
-    return unary(
-        x, [](const interval_type& iv) { return sqrt(iv); },
-        [](T a, T b) { return detail::sqrt_line<interval_type, Approx>(std::max(a, T(0)), b); },
-        T(0));
-  }
-  friend reduced_affine exp(const reduced_affine& x) noexcept {
-    return unary(
-        x, [](const interval_type& iv) { return exp(iv); },
-        [](T a, T b) { return detail::exp_line<interval_type, Approx>(a, b); });
-  }
-  /// log on the part of the range where it is real; empty() if none is, and
-  /// entire() when the range reaches 0 (log is unbounded there).
-  friend reduced_affine log(const reduced_affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty() || !(iv.upper() > 0)) return empty();
-    if (!(iv.lower() > 0)) return entire();
-    return unary(
-        x, [](const interval_type& v) { return log(v); },
-        [](T a, T b) { return detail::log_line<interval_type, Approx>(a, b); });
-  }
-  friend reduced_affine sin(const reduced_affine& x) noexcept {
-    return trig(x, [](const interval_type& v) { return sin(v); });
-  }
-  friend reduced_affine cos(const reduced_affine& x) noexcept {
-    return trig(x, [](const interval_type& v) { return cos(v); });
-  }
-  /// |x|: x or -x when the sign is certain; across zero, the linearization.
-  friend reduced_affine abs(const reduced_affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.lower() >= 0) return x;
-    if (iv.upper() <= 0) return -x;
-    return unary(
-        x, [](const interval_type& v) { return abs(v); },
-        [](T a, T b) { return detail::abs_line<interval_type, Approx>(a, b); });
-  }
-  /// min and max keep correlation: min(x, y) = (x + y - |x - y|) / 2.
-  friend reduced_affine min(const reduced_affine& x, const reduced_affine& y) noexcept {
-    if (x.is_empty_form() || y.is_empty_form()) return empty();
-    if (certainly_le(x, y)) return x;
-    if (certainly_le(y, x)) return y;
-    return (x + y - abs(x - y)) * T(0.5);
-  }
-  friend reduced_affine max(const reduced_affine& x, const reduced_affine& y) noexcept {
-    if (x.is_empty_form() || y.is_empty_form()) return empty();
-    if (certainly_ge(x, y)) return x;
-    if (certainly_ge(y, x)) return y;
-    return (x + y + abs(x - y)) * T(0.5);
-  }
-
-  // ---- measures and comparisons, through the range ----
-
-  friend constexpr T mid(const reduced_affine& x) noexcept { return mid(to_interval(x)); }
-  friend constexpr T rad(const reduced_affine& x) noexcept { return rad(to_interval(x)); }
-  friend constexpr T width(const reduced_affine& x) noexcept { return width(to_interval(x)); }
-  friend constexpr bool contains(const reduced_affine& x, T v) noexcept {
-    return contains(to_interval(x), v);
-  }
-  // Comparing two forms looks at the range of x - y, so shared symbols count.
-  friend constexpr bool certainly_lt(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return to_interval(x - y).upper() < 0;
-  }
-  friend constexpr bool certainly_le(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return to_interval(x - y).upper() <= 0;
-  }
-  friend constexpr bool certainly_gt(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return to_interval(x - y).lower() > 0;
-  }
-  friend constexpr bool certainly_ge(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return to_interval(x - y).lower() >= 0;
-  }
-  friend constexpr bool certainly_eq(const reduced_affine& x, const reduced_affine& y) noexcept {
-    const interval_type d = to_interval(x - y);
-    return d.lower() == 0 && d.upper() == 0;
-  }
-  friend constexpr bool certainly_ne(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !possibly_eq(x, y);
-  }
-  friend constexpr bool possibly_lt(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !certainly_ge(x, y);
-  }
-  friend constexpr bool possibly_le(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !certainly_gt(x, y);
-  }
-  friend constexpr bool possibly_gt(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !certainly_le(x, y);
-  }
-  friend constexpr bool possibly_ge(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !certainly_lt(x, y);
-  }
-  friend constexpr bool possibly_eq(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return contains(to_interval(x - y), T(0));
-  }
-  friend constexpr bool possibly_ne(const reduced_affine& x, const reduced_affine& y) noexcept {
-    return !certainly_eq(x, y);
-  }
-
 private:
-  static constexpr T inf = std::numeric_limits<T>::infinity();
-  static constexpr T eps = std::numeric_limits<T>::epsilon();
-  /// The absolute error of a product that underflows is at most half the
-  /// smallest subnormal; the bound uses the smallest normal number instead:
-  /// far too big to matter, and no subnormal operand, which some CPUs
-  /// handle in microcode a hundred times slower (with FMA, on every add).
-  static constexpr T floor_error = std::numeric_limits<T>::min();
-
-  static constexpr reduced_affine with_error(T d) noexcept {
-    reduced_affine z;
-    z.d_ = d;
-    return z;
-  }
-  constexpr bool is_empty_form() const noexcept { return d_ < 0; }
   /// The d of a result whose d is not >= 0: -inf (empty) if an operand is
   /// empty, else d as it is (a NaN d reads as entire). All by value, so that
   /// no form is taken to memory on the hot path.
@@ -365,7 +225,8 @@ private:
   /// Error terms are summed in round-to-nearest from non-negative parts, with
   /// fewer than M - 1 roundings, so they fall short of the exact sum by less
   /// than a relative (M - 1) u; one multiplication by 1 + M eps lifts them
-  /// above it (as in affine). 0 stays exactly 0.
+  /// above it (as in affine, which says why each form has its own). 0 stays
+  /// exactly 0.
   template <std::size_t M>
   static constexpr T bound(T v) noexcept {
     if constexpr (Rounding::encloses)
@@ -393,7 +254,8 @@ private:
     return z;
   }
 
-  /// x * c, or x / c (dividing each coefficient rounds once).
+  /// x * c, or x / c (dividing each coefficient rounds once): affine's rule,
+  /// on a fixed layout.
   template <bool Divide>
   RANGECAST_INLINE static constexpr reduced_affine scale(const reduced_affine& x, T c) noexcept {
     if (!(std::abs(c) < inf)) return x.is_empty_form() ? empty() : entire();
@@ -411,40 +273,6 @@ private:
     if (!(z.d_ >= 0)) [[unlikely]] // empty * 0 is NaN
       z.d_ = settle(z.d_, x.d_, x.d_);
     return z;
-  }
-
-  /// x^m by the binary method on sqr.
-  static constexpr reduced_affine power(const reduced_affine& x, unsigned m) noexcept {
-    switch (m) {
-    case 0:
-      return reduced_affine(T(1));
-    case 1:
-      return x;
-    case 2:
-      return sqr(x);
-    case 3:
-      return x * sqr(x);
-    default:
-      return m % 2 == 0 ? sqr(power(x, m / 2)) : x * sqr(power(x, m / 2));
-    }
-  }
-
-  /// f(x) ~ alpha x + residual on the operand's range; IA's range on the
-  /// condensed term when the range is unbounded or the linearization is not
-  /// finite. `domain_floor` clips the range from below (sqrt's domain).
-  template <class IntervalF, class Linearize>
-  static reduced_affine unary(const reduced_affine& x, IntervalF interval_f, Linearize linearize,
-                              T domain_floor = -inf) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty() || iv.upper() < domain_floor) return empty();
-    if (!iv.is_bounded()) return from_range(interval_f(iv));
-    if (iv.lower() < domain_floor) ++detail::domain_clips;
-    const T a = std::max(iv.lower(), domain_floor), b = iv.upper();
-    if (a == b) return from_range(interval_f(interval_type(a)));
-    const detail::linearization<interval_type> lin = linearize(a, b);
-    if (!(std::abs(lin.alpha) < inf) || !lin.residual.is_bounded())
-      return from_range(interval_f(iv));
-    return linear_plus(x, lin.alpha, lin.residual);
   }
 
   /// alpha x + residual, the residual's radius into the condensed term.
@@ -475,34 +303,12 @@ private:
     return z;
   }
 
-  /// 1/x: convex on a positive range, odd. entire() across zero.
-  static reduced_affine inverse(const reduced_affine& x) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty()) return empty();
-    if (iv.lower() <= 0 && iv.upper() >= 0) return entire();
-    if (iv.upper() < 0) return -inverse(-x);
-    return unary(
-        x, [](const interval_type& v) { return T(1) / v; },
-        [](T a, T b) { return detail::inverse_line<interval_type, Approx>(a, b); });
-  }
-
-  /// sin and cos: the Chebyshev secant where it beats IA's range, else that range.
-  template <class IntervalF>
-  static reduced_affine trig(const reduced_affine& x, IntervalF interval_f) noexcept {
-    const interval_type iv = to_interval(x);
-    if (iv.is_empty()) return empty();
-    const interval_type ia = interval_f(iv);
-    if (const auto lin = detail::trig_line<interval_type, Approx>(iv, ia, interval_f))
-      return linear_plus(x, lin->alpha, lin->residual);
-    return from_range(ia);
-  }
-
   T x0_ = 0;
   std::array<T, K> c_{}; // the coefficients of symbols 0 .. K - 1
   T d_ = 0;              // the condensed term, a bound
 };
 
-/// Satisfied by every reduced_affine<T, K, R, A>.
+/// Satisfied by every reduced_affine<T, K, R, A> (as affine_number for affine).
 template <class X>
 concept reduced_affine_number = requires {
   typename X::value_type;
