@@ -1,5 +1,6 @@
 // rangecast/affine.hpp: affine arithmetic (AA; Comba and Stolfi 1993, the
-// paper's Section 4), from full AA to reduced AA, with the interval API.
+// paper's Section 4), from full AA down to one tracked symbol, with the
+// interval API.
 //
 // An affine form  x0 + sum_i x_i e_i + d e_rest  tracks how a quantity
 // depends linearly on noise symbols e_i in [-1, 1]. Symbols shared between
@@ -10,16 +11,20 @@
 // Capacity N bounds the tracked terms (inline, sorted by symbol, no heap):
 //   N >= number of symbols a function creates: full AA, one fresh symbol per
 //        non-affine operation, as in the paper;
-//   N = 1: reduced AA (Messine's AF1, Knoll et al.'s RAA): the one slot holds
-//        the input symbol (the ray parameter), every other error goes to d;
+//   N = 1: the one slot holds the input symbol (the ray parameter), every
+//        other error goes to d: reduced AA's ranges (Messine's AF1, Knoll et
+//        al.'s RAA) with symbol ids and merges. Reduced AA itself, the
+//        renderer's `raa`, is reduced_affine<T, 1> (reduced_affine.hpp):
+//        the same ranges up to rounding without either;
 //   in between: the oldest symbols stay tracked (inputs are created first),
 //        newer ones fold into d when a result would exceed N.
 // Cost: an operation is a linear merge of at most 2N terms; a form is
 // 16N + 32 bytes (double: 48 for N = 1, 288 for N = 16). Measured
 // (bench/arith, Mitchell on a ray): N = 1 costs about 1.4 outward intervals,
-// N = 16 about 2.3, for a range 5.7x and 7.5x narrower; with the root
-// finder's narrowing, N = 1 needs as few evaluations as N = 16 on every
-// Table 1 surface (bench/tables, Table 3).
+// N = 16 about 2.3, for a range 5.7x and 7.5x narrower (reduced_affine<T, 1>:
+// N = 1's range for about 0.9); with the root finder's narrowing, reduced AA
+// needs at most 14% more evaluations than N = 16 on the Table 1 surfaces
+// (bench/tables, Table 3's RAA and AA columns).
 // Limits: d has no identity, so x - x is exactly 0 only for the tracked
 // part; forms from different dynamically loaded copies of this header must
 // not be mixed (their symbol counters are separate).
@@ -364,7 +369,7 @@ private:
   }
 
   /// Appends e (a bound) to the form: a fresh symbol while there is room
-  /// (full AA), else into the condensed term (reduced AA).
+  /// (full AA), else into the condensed term.
   void add_new_error(T e) noexcept {
     if (e == 0) return;
     if (n_ < N) {
@@ -391,7 +396,7 @@ private:
   static void merge(affine& z, const affine& x, const affine& y, Left left, Right right,
                     Both both) noexcept {
     if constexpr (N == 1) {
-      // Reduced AA: at most one term each, nearly always the ray parameter's.
+      // N = 1: at most one term each, nearly always the ray parameter's.
       if (x.n_ == y.n_ && (x.n_ == 0 || x.t_[0].id == y.t_[0].id)) [[likely]] {
         if (x.n_ == 0) {
           z.n_ = 0;
@@ -434,7 +439,7 @@ private:
       ++out;
       abs_sum += std::abs(c);
     };
-    // Forms on the same symbols (all of reduced AA's, most along a ray): no merge.
+    // Forms on the same symbols (most along a ray): no merge.
     if (x.n_ == y.n_)
       for (; a != a_end && a->id == b->id; ++a, ++b)
         emit(both(a->c, b->c), a->id);

@@ -1,5 +1,7 @@
 // rangecast/reduced_affine.hpp: reduced affine arithmetic (Messine's AF1,
-// Knoll et al.'s RAA) as a small type of its own, with the interval API.
+// Knoll et al.'s RAA) as a small type of its own, with the interval API:
+// the "reduced AA" of the docs and the renderer's `raa` (reduced_affine<T, 1>;
+// affine<T, 1> computes the same ranges, up to rounding, with symbol ids).
 //
 // reduced_affine<T, K> is the form  x0 + x_1 e_1 + ... + x_K e_K + d e_rest:
 // K tracked noise symbols at fixed positions and one condensed error term,
