@@ -71,7 +71,10 @@ public:
     return noise_symbol(next++);
   }
 
+  /// The symbol's number: unique within the process, and increasing in the
+  /// order one thread creates symbols.
   constexpr std::uint64_t id() const noexcept { return id_; }
+  /// By id: the order in which a form keeps its terms.
   friend constexpr auto operator<=>(noise_symbol, noise_symbol) noexcept = default;
 
 private:
@@ -97,6 +100,14 @@ private:
 /// maps to entire in to_interval, so degenerate input never looks narrow.
 /// With rounding::outward every coefficient's rounding error goes into the
 /// new error of the operation (or d), so the form encloses the exact result.
+///
+/// The functions of the shared API built from the affine operations below
+/// (c + x, c - x, c / x, x / y, the compound assignments, pow, sqrt, exp,
+/// log, sin, cos, abs, min, max, to_interval and the certainly_ and
+/// possibly_ comparisons) are written once for affine and reduced_affine
+/// (detail/forms.hpp) and found by argument-dependent lookup like these;
+/// each encloses what interval's function of the same name gives on the
+/// form's range, narrower where the form's terms keep correlation.
 template <std::floating_point T = double, std::size_t N = 16,
           rounding_policy Rounding = rounding::outward,
           approximation_policy Approx = approx::chebyshev>
@@ -112,20 +123,24 @@ class affine : public detail::forms::common<affine<T, N, Rounding, Approx>, T, R
   static_assert(N >= 1 && N <= 4096, "capacity N must be in [1, 4096]");
 
 public:
-  using value_type = T;
-  using rounding_type = Rounding;
-  using approximation = Approx;
-  using interval_type = interval<T, Rounding>;
-  using symbol_type = noise_symbol;
-  static constexpr std::size_t capacity = N;
+  using value_type = T;                       ///< the coefficients' type
+  using rounding_type = Rounding;             ///< how each computed coefficient is rounded
+  using approximation = Approx;               ///< how non-affine functions are linearized
+  using interval_type = interval<T, Rounding>; ///< what to_interval returns
+  using symbol_type = noise_symbol;           ///< what names a term
+  static constexpr std::size_t capacity = N;  ///< the most terms a form tracks
 
   /// The constant 0.
   constexpr affine() noexcept {
     if constexpr (N <= 4) t_ = {}; // small forms copy whole: no indeterminate bytes
   }
 
-  // Copies move only the terms in use: a form of capacity 32 is 544 bytes,
-  // and most hold a handful of terms. Small capacities copy whole.
+  /// @name Copies
+  /// Copies move only the terms in use: a form of capacity 32 is 544 bytes,
+  /// and most hold a handful of terms. Small capacities copy whole.
+  ///@{
+
+  /// A copy of the form: the same center, terms and error.
   constexpr affine(const affine&) noexcept requires(N <= 4) = default;
   constexpr affine& operator=(const affine&) noexcept requires(N <= 4) = default;
   affine(const affine& o) noexcept requires(N > 4)
@@ -137,6 +152,7 @@ public:
     copy_terms(o);
     return *this;
   }
+  ///@}
 
   /// The constant c (no noise); a NaN or infinite c gives entire().
   constexpr affine(T c) noexcept : affine() {
@@ -161,7 +177,9 @@ public:
       set(mid(x), x.lower() == x.upper() ? T(0) : rad(x), noise_symbol::fresh());
   }
 
+  /// All reals: d = +inf, so that to_interval gives [-inf, +inf].
   static constexpr affine entire() noexcept { return with_error(inf); }
+  /// The empty set: d = -inf, which every operation propagates.
   static constexpr affine empty() noexcept { return with_error(-inf); }
 
   /// x0.
@@ -191,8 +209,12 @@ public:
     return bound<N + 4>(r);
   }
 
-  // ---- affine operations: exact up to rounding, no new symbol ----
+  /// @name Affine operations: exact up to rounding, no new symbol
+  /// Under rounding::outward each coefficient's rounding error goes into d;
+  /// x / 0 gives entire() (empty() for an empty x).
+  ///@{
 
+  /// The operation term by term.
   friend constexpr affine operator-(const affine& x) noexcept {
     affine z = x.with_terms([](T c) { return -c; });
     z.x0_ = -x.x0_;
@@ -220,6 +242,7 @@ public:
     if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
+  ///@}
 
   // ---- multiplication (x / y is common's, x * (1 / y)) ----
 

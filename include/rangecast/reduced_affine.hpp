@@ -40,6 +40,11 @@ namespace rangecast {
 /// with an empty operand gives empty() (IEEE 1788; scalar operands finite),
 /// as in affine: one test of the result's d, whose slow path alone looks
 /// at the operands.
+///
+/// The shared API's functions built from the operations below (c + x,
+/// x / y, pow, sqrt, exp, log, sin, cos, abs, min, max, to_interval, the
+/// comparisons, ...) are affine's, written once for both forms
+/// (detail/forms.hpp); see affine.
 template <std::floating_point T = double, std::size_t K = 1,
           rounding_policy Rounding = rounding::outward,
           approximation_policy Approx = approx::chebyshev>
@@ -56,13 +61,12 @@ class reduced_affine
   static_assert(K >= 1 && K <= 8, "reduced_affine tracks 1 to 8 symbols");
 
 public:
-  using value_type = T;
-  using rounding_type = Rounding;
-  using approximation = Approx;
-  using interval_type = interval<T, Rounding>;
-  /// Symbols are positions 0 .. K - 1.
-  using symbol_type = std::size_t;
-  static constexpr std::size_t symbols = K;
+  using value_type = T;                       ///< the coefficients' type
+  using rounding_type = Rounding;             ///< how each computed coefficient is rounded
+  using approximation = Approx;               ///< how non-affine functions are linearized
+  using interval_type = interval<T, Rounding>; ///< what to_interval returns
+  using symbol_type = std::size_t;            ///< symbols are positions 0 .. K - 1
+  static constexpr std::size_t symbols = K;   ///< the number of symbols, K
 
   /// The constant 0.
   constexpr reduced_affine() noexcept = default;
@@ -91,7 +95,9 @@ public:
       *this = from_range(x);
   }
 
+  /// All reals: d = +inf, so that to_interval gives [-inf, +inf].
   static constexpr reduced_affine entire() noexcept { return with_error(inf); }
+  /// The empty set: d = -inf, which every operation propagates.
   static constexpr reduced_affine empty() noexcept { return with_error(-inf); }
 
   /// x0.
@@ -110,8 +116,12 @@ public:
     return bound<K + 2>(r);
   }
 
-  // ---- affine operations: exact up to rounding ----
+  /// @name Affine operations: exact up to rounding
+  /// Under rounding::outward each coefficient's rounding error goes into d;
+  /// x / 0 gives entire() (empty() for an empty x).
+  ///@{
 
+  /// The operation coefficient by coefficient.
   friend constexpr reduced_affine operator-(const reduced_affine& x) noexcept {
     reduced_affine z;
     z.x0_ = -x.x0_;
@@ -148,6 +158,7 @@ public:
     if (!(c > 0 || c < 0)) return x.is_empty_form() ? empty() : entire();
     return scale<true>(x, c);
   }
+  ///@}
 
   // ---- multiplication ----
 
