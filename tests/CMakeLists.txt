@@ -181,6 +181,16 @@ if(RANGECAST_PACKAGE_TEST)
   set_tests_properties(package PROPERTIES COST 10)
 endif()
 
+# The API reference builds without a warning (the tools preset, where the
+# package test runs too).
+if(RANGECAST_PACKAGE_TEST AND RANGECAST_DOXYGEN)
+  add_test(NAME docs COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.cmake)
+  set_tests_properties(docs PROPERTIES COST 8)
+elseif(RANGECAST_PACKAGE_TEST)
+  message(STATUS "docs test: skipped (no doxygen; scripts/setup installs it)")
+endif()
+
 # The README's examples still compile and give their answers.
 if(TARGET quickstart)
   add_test(NAME quickstart COMMAND quickstart)
