@@ -204,7 +204,7 @@ struct tape_record {
 /// The buffers shrink() works in, kept by the caller for the same reason.
 struct tape_scratch {
   std::vector<std::uint32_t> alias, renamed, last_use, slot, free;
-  std::vector<std::uint8_t> live, sign;
+  std::vector<std::uint8_t> sign;
 };
 
 /// What the tape's construction alone says of a value's sign, for every x,
@@ -509,63 +509,57 @@ X tape::run(const X& x, const X& y, const X& z, detail::tape_record* record) con
 /// Compiles SSA nodes to slots: each value gets a slot from the free ones,
 /// and gives it back after its last use, so the tape needs as many slots as
 /// values are alive at once. A result never shares a slot with its
-/// operands. Only what the root reads is compiled.
+/// operands. Only what the root reads is compiled. Two passes, since every
+/// shrink runs this on the whole parent tape: a walk from the end finds
+/// each value's last reader (and so what the root reads at all), and one
+/// forward pass renumbers, classifies signs, allocates slots and emits.
 inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t root,
                          detail::tape_scratch& scratch, const std::uint32_t* alias) {
   using detail::tape_op;
   const std::uint32_t n = std::uint32_t(nodes.size());
-  constexpr std::uint32_t never = std::numeric_limits<std::uint32_t>::max();
+  constexpr std::uint32_t unread = 0, never = std::numeric_limits<std::uint32_t>::max();
   const auto read = [alias](std::uint32_t v) { return alias ? alias[v] : v; };
   root = read(root);
-  // What the root reads, by a walk from the end (operands come first).
-  std::vector<std::uint8_t>& live = scratch.live;
-  live.assign(n, 0);
-  live[root] = 1;
-  for (std::uint32_t i = n; i-- > 3;)
-    if (live[i] && nodes[i].op != tape_op::constant) {
-      live[read(nodes[i].a)] = 1;
-      if (detail::is_binary(nodes[i].op)) live[read(nodes[i].b)] = 1;
-    }
-  // The live nodes, renumbered: inputs stay 0, 1, 2.
-  std::vector<std::uint32_t>& renamed = scratch.renamed;
-  renamed.resize(n);
-  ssa_.clear();
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (i >= 3 && !live[i]) continue;
-    detail::tape_node node = nodes[i];
-    if (i >= 3 && node.op != tape_op::constant) {
-      node.a = renamed[read(node.a)];
-      if (detail::is_binary(node.op)) node.b = renamed[read(node.b)];
-    }
-    renamed[i] = std::uint32_t(ssa_.size());
-    ssa_.push_back(node);
-  }
-  const std::uint32_t m = std::uint32_t(ssa_.size()), top = renamed[root];
+  // Each value's last reader among the nodes the root reads (unread: none;
+  // never: the root itself, which must keep its slot). Operands come
+  // first, so walking from the end meets every live reader of a value
+  // before the value, and its last reader first.
   std::vector<std::uint32_t>& last_use = scratch.last_use;
+  last_use.assign(n, unread);
+  last_use[root] = never;
+  for (std::uint32_t i = n; i-- > 3;) {
+    const detail::tape_node& node = nodes[i];
+    if (last_use[i] == unread || node.op == tape_op::constant) continue;
+    if (const std::uint32_t a = read(node.a); last_use[a] == unread) last_use[a] = i;
+    if (detail::is_binary(node.op))
+      if (const std::uint32_t b = read(node.b); last_use[b] == unread) last_use[b] = i;
+  }
+  // The live nodes, renumbered (inputs stay 0, 1, 2), with their slots.
+  std::vector<std::uint32_t>& renamed = scratch.renamed;
   std::vector<std::uint32_t>& slot = scratch.slot;
   std::vector<std::uint32_t>& free = scratch.free;
-  last_use.assign(m, 0);
-  slot.assign(m, 0);
+  std::vector<std::uint8_t>& sign = scratch.sign;
+  renamed.resize(n);
+  slot.resize(n);
+  sign.resize(n);
   free.clear();
-  for (std::uint32_t i = 3; i < m; ++i)
-    if (ssa_[i].op != tape_op::constant) {
-      last_use[ssa_[i].a] = i;
-      if (detail::is_binary(ssa_[i].op)) last_use[ssa_[i].b] = i;
-    }
-  last_use[top] = never;
-  slot_count_ = 3;
-  for (std::uint32_t v = 0; v < 3; ++v) {
-    slot[v] = v;
-    if (last_use[v] == 0) free.push_back(v); // an unused input
-  }
+  ssa_.clear();
   code_.clear();
   choices_ = 0;
-  std::vector<std::uint8_t>& sign = scratch.sign;
-  sign.assign(m, detail::any_sign);
-  for (std::uint32_t i = 3; i < m; ++i) {
-    const detail::tape_node& node = ssa_[i];
-    const std::uint8_t sa = node.op == tape_op::constant ? detail::any_sign : sign[node.a],
-                       sb = detail::is_binary(node.op) ? sign[node.b] : detail::any_sign;
+  slot_count_ = 3;
+  for (std::uint32_t v = 0; v < 3; ++v) {
+    renamed[v] = slot[v] = v;
+    sign[v] = detail::any_sign;
+    ssa_.push_back(nodes[v]);
+    if (last_use[v] == unread) free.push_back(v); // an unused input
+  }
+  for (std::uint32_t i = 3; i < n; ++i) {
+    if (last_use[i] == unread) continue;
+    detail::tape_node node = nodes[i];
+    const bool reads = node.op != tape_op::constant, binary = detail::is_binary(node.op);
+    const std::uint32_t a = reads ? read(node.a) : 0, b = binary ? read(node.b) : 0;
+    const std::uint8_t sa = reads ? sign[a] : detail::any_sign,
+                       sb = binary ? sign[b] : detail::any_sign;
     sign[i] = detail::sign_of(node, sa, sb);
     if (free.empty()) {
       slot[i] = slot_count_++;
@@ -573,16 +567,18 @@ inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t
       slot[i] = free.back();
       free.pop_back();
     }
-    const bool binary = detail::is_binary(node.op);
-    const bool reads = node.op != tape_op::constant;
-    code_.push_back({node.op, detail::is_total(node, sa, sb), slot[i], reads ? slot[node.a] : 0,
-                     binary ? slot[node.b] : 0, node.n, node.c});
+    code_.push_back({node.op, detail::is_total(node, sa, sb), slot[i], reads ? slot[a] : 0,
+                     binary ? slot[b] : 0, node.n, node.c});
     choices_ += node.op == tape_op::min || node.op == tape_op::max;
-    if (reads && last_use[node.a] == i) free.push_back(slot[node.a]);
-    if (binary && node.b != node.a && last_use[node.b] == i) free.push_back(slot[node.b]);
+    if (reads && last_use[a] == i) free.push_back(slot[a]);
+    if (binary && b != a && last_use[b] == i) free.push_back(slot[b]);
+    if (reads) node.a = renamed[a];
+    if (binary) node.b = renamed[b];
+    renamed[i] = std::uint32_t(ssa_.size());
+    ssa_.push_back(node);
   }
-  root_ = top;
-  result_slot_ = slot[top];
+  root_ = renamed[root];
+  result_slot_ = slot[root];
 }
 
 inline void tape::shrink(const detail::tape_record& record, tape& out,
