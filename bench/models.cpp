@@ -324,7 +324,9 @@ timing run_peer(const std::string& peer, const fs::path& file, const char* evalu
 struct row {
   const model* m;
   std::size_t ops = 0;
+  arithmetic arith = arithmetic::raa; ///< what -a auto picks for the model
   timing ours;
+  timing other; ///< the other of ia and raa, rendered in the same rounds
   double evals_per_px = 0, instructions_per_px = 0;
   std::optional<timing> jit, vm;
 
@@ -386,6 +388,18 @@ std::string verdicts(const std::vector<row>& rows, bool peer) {
                                                     format("%.2fx", r->ours.median_ms / best));
     }
   }
+  std::size_t faster = 0;
+  std::string slower;
+  for (const row& r : rows) {
+    if (r.ours.median_ms <= r.other.median_ms)
+      ++faster;
+    else
+      slower += std::string(slower.empty() ? " (not on " : ", ") + r.m->name;
+  }
+  out << "\n- `-a auto` picks the faster of ia and raa: "
+      << verdict(faster == rows.size(), "on " + std::to_string(faster) + " of " +
+                                            std::to_string(rows.size()) + " models" +
+                                            (slower.empty() ? "" : slower + ")"));
   out << '\n';
   return out.str();
 }
@@ -491,14 +505,21 @@ int run(int argc, char** argv) {
   std::vector<row> rows;
   std::string peer_header;
   for (const input& in : inputs) {
-    row r{in.m, in.h.operations(), {}, 0, 0, std::nullopt, std::nullopt};
-    std::vector<double> ms;
+    row r{in.m,         in.h.operations(), suited_arithmetic(in.h.as_tape()), {}, {}, 0, 0,
+          std::nullopt, std::nullopt};
+    render_options model_options = o, other_options = o;
+    model_options.arith = r.arith;
+    other_options.arith = r.arith == arithmetic::ia ? arithmetic::raa : arithmetic::ia;
+    std::vector<double> ms, other_ms;
     frame f;
     for (int k = -warmup; k < reps; ++k) {
-      f = examples::render_equation(in.h, view, o);
+      f = examples::render_equation(in.h, view, model_options);
       if (k >= 0) ms.push_back(f.totals.seconds * 1e3);
+      const frame g = examples::render_equation(in.h, view, other_options);
+      if (k >= 0) other_ms.push_back(g.totals.seconds * 1e3);
     }
     r.ours = summarise(ms);
+    r.other = summarise(other_ms);
     r.ours.hits = f.totals.hits;
     r.evals_per_px = double(f.totals.inclusion_evaluations()) / double(f.totals.pixels);
     r.instructions_per_px = double(f.totals.instructions) / double(f.totals.pixels);
@@ -518,7 +539,7 @@ int run(int argc, char** argv) {
   std::ostringstream md;
   md << "`bench/models`: " << size << "x" << size << ", " << threads
      << " threads, the box [-1, 1]^3 seen by `rangecast-render --model model.vm --box -1,1` "
-        "with its defaults (reduced AA, beams, "
+        "with its defaults (the arithmetic `-a auto` picks for the model, beams, "
      << (no_shrink ? "but the whole tape everywhere (--no-shrink)" : "tapes shrunk per region")
      << ", verification, outward rounding); medians of " << renders(reps) << " after "
      << renders(warmup) << " of warm-up";
@@ -527,15 +548,18 @@ int run(int argc, char** argv) {
           "in a process of its own: its VM, then its JIT, each as many renders, but where one "
           "JIT render takes over "
        << ms_text(jit_cap_ms) << " ms that one render is the JIT's time";
-  md << ".\n\n| model | ops | rangecast ms | min - max ms | evaluations / px | instructions / px "
+  md << ".\n\n| model | ops | arithmetic | rangecast ms | the other arithmetic ms | min - max ms | "
+        "evaluations / px | instructions / px "
         "| hits |"
      << (peer.empty() ? "" : " Fidget JIT ms | Fidget VM ms | ours / Fidget's best |")
-     << "\n|---|---:|---:|---:|---:|---:|---:|" << (peer.empty() ? "" : "---:|---:|---:|") << '\n';
+     << "\n|---|---:|---|---:|---:|---:|---:|---:|---:|" << (peer.empty() ? "" : "---:|---:|---:|")
+     << '\n';
   for (const row& r : rows) {
-    md << "| " << r.m->title << " | " << r.ops << " | " << ms_text(r.ours.median_ms) << " | "
-       << ms_text(r.ours.min_ms) << " - " << ms_text(r.ours.max_ms) << " | "
-       << format("%.2f", r.evals_per_px) << " | " << format("%.0f", r.instructions_per_px) << " | "
-       << r.ours.hits << " |";
+    md << "| " << r.m->title << " | " << r.ops << " | " << to_string(r.arith) << " | "
+       << ms_text(r.ours.median_ms) << " | " << (r.arith == arithmetic::ia ? "raa " : "ia ")
+       << ms_text(r.other.median_ms) << " | " << ms_text(r.ours.min_ms) << " - "
+       << ms_text(r.ours.max_ms) << " | " << format("%.2f", r.evals_per_px) << " | "
+       << format("%.0f", r.instructions_per_px) << " | " << r.ours.hits << " |";
     if (!peer.empty())
       md << ' ' << ms_text(r.jit->median_ms) << (r.jit->reps == 1 && reps > 1 ? " (1 render)" : "")
          << " | " << ms_text(r.vm->median_ms) << " | "
@@ -543,7 +567,8 @@ int run(int argc, char** argv) {
     md << '\n';
   }
   md << "\nops: the tape's operations (`expression::operations()`, after parse_vm's folding and "
-        "sharing). Hits: pixels with a surface, of "
+        "sharing). Arithmetic: ia where the model has sin or cos or at least 20 min and max, "
+        "else raa (`suited_arithmetic` in raycast.hpp). Hits: pixels with a surface, of "
      << size * size
      << ". What each side computes: ours, perspective rays from the Table 1 views' direction "
         "(z up), the first root of h along each to the tolerance, proven where it can be; "
@@ -568,6 +593,7 @@ int run(int argc, char** argv) {
     for (const row& r : rows) {
       line(r, "rangecast", r.ours, format("%.4f", r.evals_per_px),
            format("%.1f", r.instructions_per_px));
+      line(r, "rangecast-other", r.other, "none", "none");
       if (r.jit) line(r, "fidget-jit", *r.jit, "none", "none");
       if (r.vm) line(r, "fidget-vm", *r.vm, "none", "none");
     }

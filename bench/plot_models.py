@@ -26,6 +26,7 @@ COLUMNS = ["model", "ops", "renderer", "median_ms"]
 # Ours in black, as the defaults are in plot.py; Fidget's two evaluators in colour.
 STYLES = {
     "rangecast": ("#111111", "o", "rangecast (defaults)"),
+    "rangecast-other": ("#888888", "x", "rangecast, the other of ia and raa"),
     "fidget-jit": ("#c0392b", "s", "Fidget 0.5.1 JIT"),
     "fidget-vm": ("#1f4e9c", "D", "Fidget 0.5.1 VM"),
 }

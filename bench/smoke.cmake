@@ -152,9 +152,11 @@ elseif(NAME STREQUAL "models")
   # Two models, one generated and one read from models/, no peer.
   run(${BENCH} --size 16 --reps 1 --warmup 0 --models balls-8 colonnade --work-dir ${WORK}
     --csv ${WORK}/models.csv --markdown ${WORK}/models.md)
-  check_csv(${WORK}/models.csv model:2 renderer:1)
+  check_csv(${WORK}/models.csv model:2 renderer:2)
   file(READ ${WORK}/models.md md)
-  foreach(needle "| union of 8 balls |" "| Fidget's colonnade.vm |" "**Targets**" "machine")
+  # -a auto's picks: reduced AA for 7 min, IA for the colonnade's 332.
+  foreach(needle "| union of 8 balls | 87 | raa |" "| Fidget's colonnade.vm | 676 | ia |"
+                 "**Targets**" "picks the faster of ia and raa" "machine")
     string(FIND "${md}" "${needle}" at)
     if(at LESS 0)
       message(FATAL_ERROR "models.md has no '${needle}'")

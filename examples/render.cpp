@@ -57,6 +57,7 @@ struct settings {
   std::string equation, box, eye, target; // --equation (or --model as @FILE) and its view
   bool model = false;                     // the equation came from --model
   bool custom = false;                    // --equation or --model, not a Table 1 surface
+  bool suited_arithmetic = true;          // -a auto: the equation's arithmetic by its tape
   cost_measure heatmap_of = cost_measure::evaluations;
   double fov = examples::default_fov;
   double ortho = 0; ///< --ortho: an orthographic view this tall; 0: the pinhole
@@ -394,6 +395,7 @@ int run_equation(settings& s, double bytes) {
   if (s.dry_run) return report_dry_run(s, "--equation", bytes);
 
   render_options o = s.render;
+  if (s.suited_arithmetic) o.arith = suited_arithmetic(h.as_tape());
   o.progress = progress_for("equation", s.quiet);
   const frame f = examples::render_equation(h, view, o);
   write_outputs(f, s);
@@ -431,10 +433,11 @@ const char* const help_footer =
     "  rangecast-render --model models/colonnade.vm --box -1,1   a model file\n"
     "\n"
     "The defaults are the fastest configuration that proves its hits: reduced\n"
-    "affine arithmetic, beams (a tile pass clears empty space for whole tiles of\n"
-    "rays, then each pixel's search starts where its tile stopped), pure\n"
-    "bisection with the parallelogram narrowing, verification and outward\n"
-    "rounding on.";
+    "affine arithmetic (interval arithmetic for an equation or model with sin or\n"
+    "cos or at least 20 min and max), beams (a tile pass clears empty space for\n"
+    "whole tiles of rays, then each pixel's search starts where its tile\n"
+    "stopped), pure bisection with the parallelogram narrowing, verification\n"
+    "and outward rounding on.";
 
 /// The options as typed, before apply() turns them into settings.
 struct command_line {
@@ -514,8 +517,11 @@ void add_subject_options(CLI::App& app, settings& s, command_line& c) {
 
 /// How it is rendered: arithmetic, method, switches, size, tolerance.
 void add_search_options(CLI::App& app, settings& s, command_line& c) {
-  app.add_option("-a,--arithmetic", c.arith, "ia (interval), aa (affine), raa (reduced affine)")
-      ->check(CLI::IsMember(c.arithmetics))
+  app.add_option("-a,--arithmetic", c.arith,
+                 "ia (interval), aa (affine), raa (reduced affine), or auto: raa, but ia for an "
+                 "equation or model with sin or cos or at least 20 min and max, where it is "
+                 "faster (suited_arithmetic in raycast.hpp)")
+      ->check(CLI::IsMember({"auto", "ia", "aa", "raa"}))
       ->capture_default_str();
   app.add_option("-m,--method", c.method,
                  "pure (interval bisection), or a hybrid: derivative test, then classical "
@@ -577,7 +583,8 @@ void add_output_options(CLI::App& app, settings& s, command_line& c) {
 /// throws usage_error for a bad one. `all`: every surface into --out-dir.
 bool apply(const command_line& c, settings& s) {
   s.out_dir_given = c.out_dir->count() > 0;
-  s.render.arith = c.arithmetics.at(c.arith);
+  s.suited_arithmetic = c.arith == "auto";
+  s.render.arith = s.suited_arithmetic ? arithmetic::raa : c.arithmetics.at(c.arith);
   s.render.method = c.methods.at(c.method);
   s.render.rounding = c.roundings.at(c.rounding);
   s.render.domain = c.domains.at(c.domain);
@@ -712,7 +719,7 @@ int run_catalog(const settings& s, bool all) {
 int run(int argc, char** argv) {
   settings s;
   command_line c;
-  c.arith = to_string(s.render.arith);
+  c.arith = "auto";
   c.tolerance = s.render.tolerance;
   CLI::App app{"Ray casts implicit surfaces h(x,y,z) = 0 with interval and affine arithmetic\n"
                "(the surfaces of de Cusatis, de Figueiredo and Gattass, Table 1).",

@@ -94,7 +94,7 @@ list(JOIN names "," name_list)
 # ---- bad inputs ----
 set(one -s sphere --size 8) # a valid run but for the one bad input
 expect_usage_error("unknown surface" "nope.*\\{${name_list},all\\}" -s nope --size 8)
-expect_usage_error("unknown arithmetic" "--arithmetic.*xx.*\\{aa,ia,raa\\}" ${one} -a xx)
+expect_usage_error("unknown arithmetic" "--arithmetic.*xx.*\\{auto,ia,aa,raa\\}" ${one} -a xx)
 expect_usage_error("unknown method" "--method.*xx.*\\{hybrid-bisection,hybrid-brent,hybrid-newton,pure\\}" ${one} -m xx)
 expect_usage_error("unknown rounding" "--rounding.*up.*\\{none,outward\\}" ${one} --rounding up)
 expect_usage_error("levels without beams" "--levels.*--no-beams" ${one} --no-beams --levels l.png)
@@ -364,10 +364,10 @@ execute_process(COMMAND "${RENDER}" --model "${CMAKE_CURRENT_LIST_DIR}/../models
   --box -1,1 --size 16 -o c.png
   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT EXISTS "${WORK}/c.png"
-    OR NOT out MATCHES "^equation +raa .* hits +[1-9][0-9]* ")
-  fail("model file run: exit ${rc}, stdout [${out}], stderr [${err}]")
+    OR NOT out MATCHES "^equation +ia .* hits +[1-9][0-9]* ")
+  fail("model file run (-a auto picks ia: 332 min and max): exit ${rc}, stdout [${out}], stderr [${err}]")
 else()
-  message(STATUS "ok   model file run: models/colonnade.vm")
+  message(STATUS "ok   model file run: models/colonnade.vm, in IA by -a auto")
 endif()
 # The same model with the whole tape everywhere: the same hits.
 string(REGEX MATCH "hits +[0-9]+" shrunk_hits "${out}")

@@ -14,6 +14,8 @@
 
 #include <atomic>
 #include <stop_token>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -218,4 +220,28 @@ TEST_CASE("beam settings out of range are refused", "[raycast][options][beams]")
   }
   o.beam = {};
   CHECK_NOTHROW(render<raa>(surfaces::sphere{}, surfaces::sphere::view(), o));
+}
+
+TEST_CASE("suited_arithmetic: IA for sin and cos or 20 min and max, reduced AA otherwise",
+          "[raycast][options]") {
+  const auto suited = [](std::string_view text) {
+    return suited_arithmetic(parse(text).as_tape());
+  };
+  const auto union_of_balls = [](int n) {
+    std::string text = "sqrt(x^2 + y^2 + z^2) - 0.1";
+    for (int k = 1; k < n; ++k)
+      text = "min(" + text + ", sqrt((x - " + std::to_string(k) + ")^2 + y^2 + z^2) - 0.1)";
+    return text;
+  };
+  surfaces::for_each([&](auto surface) {
+    INFO(surface.name);
+    CHECK(suited(surface.equation) == arithmetic::raa);
+  });
+  CHECK(suited("sin(x)cos(y) + sin(y)cos(z) + sin(z)cos(x)") == arithmetic::ia);
+  CHECK(suited("x^2 + y^2 + z^2 - 1 + 0.01 sin(10x)") == arithmetic::ia);
+  CHECK(suited(union_of_balls(20)) == arithmetic::raa); // 19 min
+  CHECK(suited(union_of_balls(21)) == arithmetic::ia);  // 20 min
+  CHECK(suited("max(x^2 + y^2 + z^2 - 1, 0.25 - x^2 - y^2)") == arithmetic::raa);
+  // Folded away, a constant's min and sin do not count.
+  CHECK(suited("x^2 + y^2 + z^2 - min(1, 2) + sin(0)") == arithmetic::raa);
 }

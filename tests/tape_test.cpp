@@ -152,6 +152,28 @@ TEST_CASE("a shrunk tape computes the whole tape's values on its region: reduced
   check_random_models<reduced_affine<double, 3>>("raa");
 }
 
+TEST_CASE("a tape counts its min and max and its sin and cos, shrunk too", "[tape]") {
+  const expression h = parse("min(sin(x) + cos(y) + 3, max(z, 2 - z)) + min(x, 5)");
+  CHECK(h.as_tape().choices() == 3);
+  CHECK(h.as_tape().trigonometric() == 2);
+  CHECK(parse("x^2 + y^2 + z^2 - 1").as_tape().trigonometric() == 0);
+  CHECK(parse("sin(x) + sin(x)").as_tape().trigonometric() == 1);  // computed once
+  CHECK(parse("min(1, 2) + cos(0) + x").as_tape().choices() == 0); // folded away
+  CHECK(parse("min(1, 2) + cos(0) + x").as_tape().trigonometric() == 0);
+  // Where max(z, 2 - z), that is z, wins the first min, sin and cos are
+  // gone with the loser; min(x, 5) is x there.
+  detail::tape_record record;
+  detail::tape_scratch scratch;
+  tape shrunk;
+  (void)h.as_tape()(iv(-0.1, 0.1), iv(-0.1, 0.1), iv(1.5, 2), record);
+  CHECK(record.decided == 3);
+  h.as_tape().shrink(record, shrunk, scratch);
+  CHECK(shrunk.trigonometric() == 0);
+  CHECK(shrunk.choices() == 0);
+  CHECK(shrunk.operations() == parse("z + x").operations());
+  CHECK(shrunk(0.05, 0.0, 1.75) == h(0.05, 0.0, 1.75));
+}
+
 TEST_CASE("shrinking: known answers", "[tape]") {
   detail::tape_record record;
   detail::tape_scratch scratch;

@@ -302,6 +302,8 @@ public:
   std::size_t slots() const noexcept { return slot_count_; }
   /// The min and max instructions: what a recording evaluation decides.
   std::size_t choices() const noexcept { return choices_; }
+  /// The sin and cos instructions.
+  std::size_t trigonometric() const noexcept { return trigonometric_; }
 
   /// Makes `out` this tape on the region `record` was recorded on: each
   /// decided min or max replaced by its winner, each instruction that only
@@ -320,7 +322,7 @@ private:
   std::vector<detail::tape_node> ssa_; // inputs 0, 1, 2, then one node per instruction
   std::vector<detail::tape_instruction> code_;
   std::uint32_t root_ = 0; // in ssa_
-  std::uint32_t slot_count_ = 3, result_slot_ = 0, choices_ = 0;
+  std::uint32_t slot_count_ = 3, result_slot_ = 0, choices_ = 0, trigonometric_ = 0;
 };
 
 namespace detail {
@@ -545,7 +547,7 @@ inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t
   free.clear();
   ssa_.clear();
   code_.clear();
-  choices_ = 0;
+  choices_ = trigonometric_ = 0;
   slot_count_ = 3;
   for (std::uint32_t v = 0; v < 3; ++v) {
     renamed[v] = slot[v] = v;
@@ -570,6 +572,7 @@ inline void tape::assign(std::span<const detail::tape_node> nodes, std::uint32_t
     code_.push_back({node.op, detail::is_total(node, sa, sb), slot[i], reads ? slot[a] : 0,
                      binary ? slot[b] : 0, node.n, node.c});
     choices_ += node.op == tape_op::min || node.op == tape_op::max;
+    trigonometric_ += node.op == tape_op::sin || node.op == tape_op::cos;
     if (reads && last_use[a] == i) free.push_back(slot[a]);
     if (binary && b != a && last_use[b] == i) free.push_back(slot[b]);
     if (reads) node.a = renamed[a];
