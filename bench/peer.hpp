@@ -41,22 +41,24 @@ inline std::optional<double> run_peer(const std::string& peer, const std::string
   return ms; // read to the end: the peer has written its files when pclose returns
 }
 
-/// The peer's voxel grid: n voxels a side over box b, as the peer renders it
-/// (bench/peers/fidget/src/main.rs, box_transform, and Fidget 0.5.1). Fidget's
-/// screen_to_world (fidget-core src/render/region.rs) takes the integer
-/// screen point (i, j, k) to world = ((i, j, k) - (n/2, n/2 - 1, n/2)) * 2/n
-/// with y negated; the peer's world_to_model takes world [-1, 1] to
-/// centre + half * world per axis; and fidget-raster's voxel renderer
-/// (src/voxel.rs, render_tile_pixels) evaluates voxel (i, j, k) at that
-/// integer point, its corner. So voxel (i, j, k) is the model point
+/// The peer's voxel grid: n x n columns of z_voxels voxels over box b, as
+/// the peer renders it (bench/peers/fidget/src/main.rs, box_transform, and
+/// Fidget 0.5.1). Fidget's screen_to_world (fidget-core
+/// src/render/region.rs) takes the integer screen point (i, j, k) to
+/// world = ((i, j, k) - (n/2, n/2 - 1, z_voxels/2)) * 2/m with y negated, m
+/// the least of the sizes; the peer's world_to_model takes that to
+/// centre + half * (m / size) * world per axis; and fidget-raster's voxel
+/// renderer (src/voxel.rs, render_tile_pixels) evaluates voxel (i, j, k) at
+/// that integer point, its corner. So voxel (i, j, k) is the model point
 ///   x = c_x - h_x + i d_x,  y = c_y + h_y - (j + 1) d_y,  z = c_z - h_z + k d_z,
-/// d = 2h / n: the columns run from lo to hi - d on x, from hi - d (row 0,
-/// the image's top) down to lo on y, and the samples of a column from lo_z
-/// to hi_z - d_z. With isotropic (the peer's --isotropic), x and y share
-/// the larger of their half-extents, centred on the box.
+/// d = 2h / (n, n, z_voxels): the columns run from lo to hi - d on x, from
+/// hi - d (row 0, the image's top) down to lo on y, and the samples of a
+/// column from lo_z to hi_z - d_z. With isotropic (the peer's --isotropic),
+/// x and y share the larger of their half-extents, centred on the box.
 struct fidget_grid {
   rangecast::box bounds;
-  int n = 0;
+  int n = 0;        ///< columns a side: the image's width and height (the peer's --size)
+  int z_voxels = 0; ///< voxels along z, the depth levels (the peer's --z-voxels)
   bool isotropic = true;
 
   /// The half-extents per axis, as the peer's world_to_model scales.
@@ -66,28 +68,30 @@ struct fidget_grid {
     return h;
   }
   /// The voxel size per axis.
-  glm::dvec3 voxel_size() const noexcept { return half() * (2.0 / n); }
+  glm::dvec3 voxel_size() const noexcept { return half() * 2.0 / glm::dvec3(n, n, z_voxels); }
   /// Voxel (i, j, k)'s sample point, composed as Fidget composes it.
   glm::dvec3 voxel(int i, int j, int k) const noexcept {
     const double scale = 2.0 / n;
     const glm::dvec3 world((i - n / 2.0) * scale, -(j - (n / 2.0 - 1)) * scale,
-                           (k - n / 2.0) * scale);
+                           (k - z_voxels / 2.0) * (2.0 / z_voxels));
     return bounds.center() + half() * world;
   }
-  /// The z the peer's depth d (1..n; 0 is a miss) stands for: the topmost
-  /// sample with h < 0 is voxel d - 1 and the one above it, d, is not, so
-  /// h changes sign between them; their midpoint. Fidget reports depth
-  /// n - 1 as n too (fidget-raster's render clamps depths >= n - 1 to n),
-  /// so d = n means voxel n - 2 or n - 1: see surface_z_candidates.
+  /// The z the peer's depth d (1..z_voxels; 0 is a miss) stands for: the
+  /// topmost sample with h < 0 is voxel d - 1 and the one above it, d, is
+  /// not, so h changes sign between them; their midpoint. Fidget reports
+  /// depth z_voxels - 1 as z_voxels too (fidget-raster's render clamps
+  /// depths >= z_voxels - 1 to z_voxels), so d = z_voxels means voxel
+  /// z_voxels - 2 or z_voxels - 1: see distance_in_voxels.
   double surface_z(std::uint32_t depth) const noexcept {
     return bounds.lo.z + (double(depth) - 0.5) * voxel_size().z;
   }
   /// The peer's |z - depth's z| in voxels, the nearer of the two readings
-  /// of a depth n (n - 1 or n).
+  /// of a depth z_voxels (z_voxels - 1 or z_voxels).
   double distance_in_voxels(double z, std::uint32_t depth) const noexcept {
     const double voxel = voxel_size().z, dz = std::abs(z - surface_z(depth)) / voxel;
-    return depth == std::uint32_t(n) ? std::min(dz, std::abs(z - surface_z(depth - 1)) / voxel)
-                                     : dz;
+    return depth == std::uint32_t(z_voxels)
+               ? std::min(dz, std::abs(z - surface_z(depth - 1)) / voxel)
+               : dz;
   }
 };
 
@@ -101,7 +105,7 @@ struct fidget_grid {
 /// eye stands one box height above the box; the rest of s (box, light,
 /// colours) is kept.
 inline rangecast::scene ortho_like_fidget(rangecast::scene s, int n) {
-  const fidget_grid grid{s.bounds, n, true};
+  const fidget_grid grid{s.bounds, n, n, true}; // its columns, whatever its depth levels
   const glm::dvec3 c = s.bounds.center(), d = grid.voxel_size();
   const double above = s.bounds.hi.z + (s.bounds.hi.z - s.bounds.lo.z);
   s.view.eye = glm::dvec3(c.x - d.x / 2, c.y - d.y / 2, above);
@@ -157,7 +161,7 @@ inline std::optional<std::vector<std::uint32_t>> read_peer_depth(const std::stri
 struct depth_agreement {
   std::size_t pixels = 0;
   std::size_t both = 0;      ///< pixels both hit
-  std::size_t within = 0;    ///< of those, |dz| <= one voxel (box z extent / n)
+  std::size_t within = 0;    ///< of those, |dz| <= one voxel (box z extent / z_voxels)
   std::size_t ours_only = 0; ///< we hit, the peer reports no depth
   std::size_t peer_only = 0; ///< the peer reports a depth, we miss
   double mean_dz = 0;        ///< mean |dz| over both, in voxels

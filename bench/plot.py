@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Charts bench/accuracy's CSV: time per image against depth error.
 
-One panel per surface, one line per configuration through its tolerances,
-log-log; the grey steps are each panel's Pareto front. Usage:
+One panel per surface, one line per configuration through its tolerances
+and, where the CSV has it, Fidget's line through its depth levels, log-log;
+the grey steps are each panel's Pareto front over every point. Usage:
 
     /usr/bin/python3 bench/plot.py accuracy.csv accuracy.png [--title TEXT]
 
@@ -12,6 +13,7 @@ Needs matplotlib (Debian's python3-matplotlib; scripts/setup installs it).
 import argparse
 import math
 import sys
+import textwrap
 
 import csv_rows  # bench/, beside this script
 
@@ -23,7 +25,7 @@ from matplotlib import ticker  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 NUMBERS = [
-    "tolerance",
+    "setting",
     "median_ms",
     "both_hit",
     "mean_depth_error",
@@ -31,8 +33,10 @@ NUMBERS = [
     "only_reference",
     "reference_unverified",
     "reference_tolerance",
+    "reference_tolerance_in_heights",
 ]
-COLUMNS = ["surface", "configuration", "reference"] + NUMBERS
+COLUMNS = ["surface", "tool", "configuration", "reference"] + NUMBERS
+PEER = "Fidget"  # the tool whose settings are depth levels, not tolerances
 
 # A log axis has no 0: errors of exactly 0 are drawn here, and the figure says so.
 ERROR_FLOOR = 1e-17
@@ -49,6 +53,7 @@ STYLES = {
     "RAA Brent": ("#8e44ad", "s"),
     "RAA Newton": ("#e377c2", "D"),
     "RAA beams": ("#111111", "*"),
+    PEER: ("#00a5a5", "P"),
 }
 FALLBACK_MARKERS = "^<>phX*"
 
@@ -112,7 +117,9 @@ def main():
     rows = read_rows(args.csv)
     surfaces = ordered(r["surface"] for r in rows)
     configurations = ordered(r["configuration"] for r in rows)
-    tolerances = sorted({r["tolerance"] for r in rows}, reverse=True)
+    ours = [r for r in rows if r["tool"] != PEER]
+    tolerances = sorted({r["setting"] for r in ours}, reverse=True)
+    levels = sorted({int(r["setting"]) for r in rows if r["tool"] == PEER})
     reference = rows[0]["reference"]
     reference_tolerance = rows[0]["reference_tolerance"]
 
@@ -141,16 +148,21 @@ def main():
 
         for c, configuration in enumerate(configurations):
             colour, marker = style(configuration, c)
-            line = sorted(
-                (r for r in mine if r["configuration"] == configuration),
-                key=lambda r: -r["tolerance"],
-            )
+            line = [r for r in mine if r["configuration"] == configuration]
             if not line:
                 continue
+            peer = line[0]["tool"] == PEER
+            # Coarse to fine: tolerances falling, depth levels rising.
+            line.sort(key=lambda r: r["setting"] if peer else -r["setting"])
             errors = [max(r["mean_depth_error"], ERROR_FLOOR) for r in line]
             clamped += sum(r["mean_depth_error"] < ERROR_FLOOR for r in line)
             ms = [r["median_ms"] for r in line]
-            ax.plot(errors, ms, color=colour, lw=1.2, alpha=0.85, zorder=3)
+            ax.plot(errors, ms, color=colour, lw=2 if peer else 1.2, ls="--" if peer else "-",
+                    alpha=0.85, zorder=3)
+            if peer:  # each point's depth levels beside it
+                for r, e, t in zip(line, errors, ms):
+                    ax.annotate(f"{int(r['setting'])}", (e, t), textcoords="offset points",
+                                xytext=(4, -9), fontsize=6.5, color=colour, zorder=5)
             for r, e, t in zip(line, errors, ms):
                 mismatched = r["only_config"] + r["only_reference"] > 0
                 ax.plot(
@@ -164,7 +176,7 @@ def main():
                     zorder=4,
                 )
 
-        ax.axvline(reference_tolerance, color="0.4", ls=":", lw=1, zorder=0)
+        ax.axvline(mine[0]["reference_tolerance_in_heights"], color="0.4", ls=":", lw=1, zorder=0)
         ax.set_xscale("log")
         ax.set_yscale("log")
         label_times(ax, [ms for _, ms in points])
@@ -178,14 +190,17 @@ def main():
     for index in range(len(surfaces), panel_rows * columns):
         axes[index // columns][index % columns].set_visible(False)
     for ax in axes[-1]:
-        ax.set_xlabel("mean depth error / box diagonal", fontsize=9)
+        ax.set_xlabel("mean depth error / box height", fontsize=9)
         ax.xaxis.set_tick_params(labelbottom=True)
 
     handles = []
     for c, configuration in enumerate(configurations):
         colour, marker = style(configuration, c)
+        peer = configuration == PEER
         handles.append(
-            Line2D([], [], color=colour, marker=marker, ms=6, lw=1.2, label=configuration)
+            Line2D([], [], color=colour, marker=marker, ms=6, lw=2 if peer else 1.2,
+                   ls="--" if peer else "-",
+                   label="Fidget (depth levels)" if peer else configuration)
         )
     handles += [
         Line2D(
@@ -200,30 +215,41 @@ def main():
     ]
     fig.legend(
         handles=handles, loc="upper center", ncol=6, fontsize=9, frameon=False,
-        bbox_to_anchor=(0.5, 0.965),
+        bbox_to_anchor=(0.5, 0.952),
     )
 
     tight, loose = tolerances[-1], tolerances[0]
+    peer_title = f"; Fidget at {levels[0]} to {levels[-1]} depth levels" if levels else ""
     fig.suptitle(
         args.title
-        or f"Time per image against depth error, tolerance {loose:.0e} to {tight:.0e} "
-        "of the box diagonal",
+        or "Time per image against depth error, orthographic on Fidget's grid\n"
+        f"tolerance {loose:.0e} to {tight:.0e} of the box diagonal{peer_title}",
         fontsize=13,
         y=0.995,
     )
     notes = [
-        f"Each line runs through its tolerances from {loose:.0e} (right) to {tight:.0e} (left). "
-        "Depth error: |t - t_ref| / box diagonal, mean over pixels hit by both; reference: "
-        f"{reference} at {reference_tolerance:.0e}, outward rounding,",
-        "proven hits and misses only. Hollow markers: some pixels hit by only one of the "
-        "configuration and the reference. Pareto front: points no other point of the panel "
-        "beats in both time and error. Time axes differ between panels.",
+        "Every point of a panel renders the same pixels: the surface seen along -z over its box, "
+        "each ray down one of Fidget's voxel columns. Depth error: |t - t_ref| / box height "
+        "(its z extent), mean over the pixels hit by both;",
+        f"reference: {reference} at {reference_tolerance:.0e} of the box diagonal (dotted: that "
+        "tolerance in box heights), outward rounding, its proven hits and misses only. Our lines "
+        f"run through their tolerances from {loose:.0e} (right) to {tight:.0e} (left).",
     ]
+    if levels:
+        notes.append(
+            "Fidget (dashed, its depth levels beside each point): the same columns at each number "
+            "of voxels along z, its depth read as the z midway between the two samples where h "
+            "changes sign (f32, nothing proven); its time is its render's, not its process's.")
+    notes.append(
+        "Hollow markers: some pixels hit by only one of the line and the reference. Pareto "
+        "front: points no other point of the panel beats in both time and error. Time axes "
+        "differ between panels.")
     if clamped:
         notes.append(f"{clamped} point(s) with a mean error of exactly 0 are drawn at "
                      f"{ERROR_FLOOR:.0e}.")
-    fig.text(0.01, 0.005, "\n".join(notes), fontsize=7.5, color="0.3", va="bottom")
-    fig.tight_layout(rect=(0, 0.05, 1, 0.935))
+    lines = textwrap.wrap(" ".join(notes), 190)
+    fig.text(0.01, 0.005, "\n".join(lines), fontsize=7.5, color="0.3", va="bottom")
+    fig.tight_layout(rect=(0, 0.0105 * len(lines) + 0.01, 1, 0.925))
     fig.savefig(args.png)
 
 

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     std::vector<double> peer_times, ortho_times, peer_ortho_times;
     r.evals_per_px.resize(configs.size());
     // Fidget's grid and the orthographic view on it; checked for every pixel.
-    const bench::fidget_grid grid{view.bounds, size, true};
+    const bench::fidget_grid grid{view.bounds, size, size, true};
     const scene ortho = bench::ortho_like_fidget(view, size);
     const bench::grid_match match = bench::match_grid(ortho, grid);
     r.grid_offset = match.along_minus_z ? match.worst_offset : HUGE_VAL;

@@ -44,6 +44,7 @@ set(rangecast_test_files
   expression_render_test     1
   tape_test                  2
   record_test                1
+  accuracy_measure_test      1
   raycast_test               4
   raycast_catalog_test       6
   raycast_beam_test          6
@@ -125,9 +126,10 @@ endif()
 # Tests that share a definition with a benchmark find it in bench/: the
 # stability tests assert the cases of bench/stability/cases.hpp, which the
 # report shows; the beam, shrink, options and record tests judge frames by
-# bench/agreement.hpp, as bench/speed does.
+# bench/agreement.hpp, as bench/speed does; the accuracy test checks
+# bench/accuracy.hpp, bench/accuracy's error measure.
 set(rangecast_bench_sharing_sources ${rangecast_test_sources})
-list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_|raycast_shrink_|raycast_options_|record_)")
+list(FILTER rangecast_bench_sharing_sources INCLUDE REGEX "^(stability_|raycast_beam_|raycast_shrink_|raycast_options_|record_|accuracy_)")
 if(rangecast_bench_sharing_sources)
   set_source_files_properties(${rangecast_bench_sharing_sources} PROPERTIES
     INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/bench)

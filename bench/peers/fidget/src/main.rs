@@ -7,7 +7,7 @@ use fidget::{
     context::{Context, Node, Tree},
     jit::JitShape,
     raster::voxel::{self, EvalConfig, RenderConfig},
-    render::{CancelToken, RenderHints, ThreadPool},
+    render::{CancelToken, RenderHints, ThreadPool, VoxelSize},
     shape::{BoundShape, Shape},
     vm::VmShape,
 };
@@ -23,18 +23,19 @@ use std::{
 const FIDGET_VERSION: &str = "0.5.1"; // pinned with "=0.5.1" in Cargo.toml
 
 const USAGE: &str = "\
-usage: fidget-peer [--size N] [--threads T] [--reps R] [--warmup W]
+usage: fidget-peer [--size N] [--z-voxels D] [--threads T] [--reps R] [--warmup W]
                    [--surface NAME|all | --model FILE.vm] [--evaluator jit|vm]
                    [--flip-z] [--isotropic] [--pgm DIR] [--depth-out DIR]
 
 Renders rangecast's Table 1 surfaces with Fidget 0.5.1's 3D voxel renderer:
-an orthographic depth image of an N x N x N voxel grid laid over the
+an orthographic depth image of an N x N x D voxel grid laid over the
 surface's box (Fidget's [-1,1]^3 mapped onto the box by world_to_model),
 viewed along -z (from above; --flip-z views from below). A pixel's depth is
 the index + 1 of the topmost voxel with h < 0 (0: no such voxel). Voxel
 (i, j, k) is Fidget's sample at its corner, model point
-  x = lo_x + i dx,  y = hi_y - (j + 1) dy,  z = lo_z + k dz,   d = extent / N
-(i, j, k in 0..N-1; j is the image row, top first; with --flip-z,
+  x = lo_x + i dx,  y = hi_y - (j + 1) dy,  z = lo_z + k dz,
+  dx = extent_x / N,  dy = extent_y / N,  dz = extent_z / D
+(i, j in 0..N-1, k in 0..D-1; j is the image row, top first; with --flip-z,
 z = hi_z - k dz). With --isotropic, x and y
 share the larger half-extent h, centred on the box: dx = dy = 2h / N and the
 grid starts at centre - h on both axes. With
@@ -52,7 +53,8 @@ is part of the timed render, as it is of any Fidget render.
 The render runs on a rayon pool of exactly T threads made for it.
 
 options:
-  --size N          voxels per axis (default 512)
+  --size N          voxels along x and y: the image is N x N (default 512)
+  --z-voxels D      voxels along z, the depth levels (default N)
   --threads T       threads in the render's rayon pool (default 2)
   --reps R          timed renders per surface (default 5)
   --warmup W        untimed renders before them (default 1)
@@ -208,6 +210,7 @@ impl Evaluator {
 
 struct Options {
     size: u32,
+    z_voxels: u32,
     threads: usize,
     reps: usize,
     warmup: usize,
@@ -244,6 +247,7 @@ fn die(msg: &str) -> ! {
 fn parse_args() -> Options {
     let mut o = Options {
         size: 512,
+        z_voxels: 0, // --size's, when not given
         threads: 2,
         reps: 5,
         warmup: 1,
@@ -274,6 +278,7 @@ fn parse_args() -> Options {
         match key.as_str() {
             "-h" | "--help" => usage_and_exit(0),
             "--size" => o.size = num(&key, value()),
+            "--z-voxels" => o.z_voxels = num(&key, value()),
             "--threads" => o.threads = num(&key, value()),
             "--reps" => o.reps = num(&key, value()),
             "--warmup" => o.warmup = num(&key, value()),
@@ -295,6 +300,11 @@ fn parse_args() -> Options {
     }
     if o.size < 8 {
         die("--size must be at least 8");
+    }
+    if o.z_voxels == 0 {
+        o.z_voxels = o.size;
+    } else if o.z_voxels < 8 {
+        die("--z-voxels must be at least 8");
     }
     if o.threads < 1 {
         die("--threads must be at least 1");
@@ -368,14 +378,27 @@ impl Job {
 /// world = (screen - (N/2, N/2 - 1, N/2)) * 2/N with y negated, and a voxel
 /// is evaluated at its integer screen corner (fidget-raster voxel.rs), so
 /// voxel (i, j, k) is the model point
-///   x = c_x + h_x (2i/N - 1),  y = c_y + h_y (1 - 2(j + 1)/N),  z = c_z + h_z (2k/N - 1).
-fn box_transform(lo: [f32; 3], hi: [f32; 3], flip_z: bool, isotropic: bool) -> Matrix4<f32> {
+///   x = c_x + h_x (2i/N - 1),  y = c_y + h_y (1 - 2(j + 1)/N),  z = c_z + h_z (2k/D - 1).
+/// screen_to_world scales every axis by 2 / (the least of N, N and D), so
+/// each half-extent is scaled here by that least / the axis's own size: the
+/// grid spans the box on every axis whatever D is.
+fn box_transform(
+    lo: [f32; 3],
+    hi: [f32; 3],
+    size: [u32; 3],
+    flip_z: bool,
+    isotropic: bool,
+) -> Matrix4<f32> {
     let c = |i: usize| 0.5 * (lo[i] + hi[i]);
     let mut h = [0, 1, 2].map(|i| 0.5 * (hi[i] - lo[i]));
     if isotropic {
         let hxy = h[0].max(h[1]);
         h[0] = hxy;
         h[1] = hxy;
+    }
+    let least = *size.iter().min().unwrap() as f32;
+    for (half, n) in h.iter_mut().zip(size) {
+        *half *= least / n as f32;
     }
     let hz = if flip_z { -h[2] } else { h[2] };
     #[rustfmt::skip]
@@ -436,13 +459,18 @@ fn median(v: &[f64]) -> f64 {
     }
 }
 
-fn write_images(dir: &PathBuf, name: &str, image: &voxel::Image, size: u32) -> std::io::Result<()> {
+fn write_images(
+    dir: &PathBuf,
+    name: &str,
+    image: &voxel::Image,
+    z_voxels: u32,
+) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let (w, h) = (image.width(), image.height());
     let mut depth = Vec::with_capacity(w * h);
     let mut normal = Vec::with_capacity(3 * w * h);
     for p in image.iter() {
-        depth.push(((p.depth as u64 * 255) / size as u64) as u8);
+        depth.push(((p.depth as u64 * 255) / z_voxels as u64) as u8);
         normal.extend_from_slice(&if p.depth == 0 { [0; 3] } else { p.to_color() });
     }
     let mut f = std::fs::File::create(dir.join(format!("{name}-depth.pgm")))?;
@@ -485,10 +513,12 @@ fn main() {
             .collect(),
     };
     println!(
-        "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}^3 voxels, orthographic depth of a voxel grid{}{}; {}; warmup {} reps {}",
+        "# fidget-peer: fidget {FIDGET_VERSION}, {}, {} threads, {}x{}x{} voxels, orthographic depth of a voxel grid{}{}; {}; warmup {} reps {}",
         o.evaluator.name(),
         o.threads,
         o.size,
+        o.size,
+        o.z_voxels,
         if o.flip_z { " (viewed from below)" } else { "" },
         if o.isotropic {
             " (x and y at one scale)"
@@ -503,9 +533,10 @@ fn main() {
     for s in &jobs {
         // Compiled once per job, outside the timing.
         let (ctx, root) = (&s.ctx, s.root);
+        let size = [o.size, o.size, o.z_voxels];
         let cfg = RenderConfig {
-            image_size: o.size.into(),
-            world_to_model: box_transform(s.lo, s.hi, o.flip_z, o.isotropic),
+            image_size: VoxelSize::new(size[0], size[1], size[2]),
+            world_to_model: box_transform(s.lo, s.hi, size, o.flip_z, o.isotropic),
         };
         let stats = match o.evaluator {
             Evaluator::Jit => {
@@ -521,15 +552,16 @@ fn main() {
         };
         let pixels = stats.image.len();
         let hits = stats.image.iter().filter(|p| p.depth != 0).count();
-        let saturated = stats.image.iter().filter(|p| p.depth >= o.size).count();
+        let saturated = stats.image.iter().filter(|p| p.depth >= o.z_voxels).count();
         let t = &stats.times_ms;
         let min = t.iter().cloned().fold(f64::INFINITY, f64::min);
         let max = t.iter().cloned().fold(0.0, f64::max);
         println!(
-            "fidget {} {} size {} threads {} median_ms {:.2} min_ms {:.2} max_ms {:.2} hits {} pixels {} saturated {}",
+            "fidget {} {} size {} z_voxels {} threads {} median_ms {:.2} min_ms {:.2} max_ms {:.2} hits {} pixels {} saturated {}",
             o.evaluator.name(),
             s.name,
             o.size,
+            o.z_voxels,
             o.threads,
             median(t),
             min,
@@ -539,7 +571,7 @@ fn main() {
             saturated,
         );
         if let Some(dir) = &o.pgm {
-            if let Err(e) = write_images(dir, &s.name, &stats.image, o.size) {
+            if let Err(e) = write_images(dir, &s.name, &stats.image, o.z_voxels) {
                 die(&format!("cannot write images to {}: {e}", dir.display()));
             }
         }
@@ -555,31 +587,42 @@ fn main() {
 mod tests {
     //! The pixel-to-model mapping the README and --help state, checked
     //! against Fidget itself: its matrices, and which point of a voxel its
-    //! renderer evaluates (planes between the samples).
+    //! renderer evaluates (planes between the samples); on cubic grids and
+    //! on grids with fewer and more depth levels than pixels a side.
     use super::*;
 
     const N: u32 = 64;
+    const Z_VOXELS: [u32; 3] = [N / 2, N, 4 * N];
 
-    /// The documented model point of voxel (i, j, k) over [lo, hi].
-    fn documented(lo: [f32; 3], hi: [f32; 3], isotropic: bool, i: u32, j: u32, k: u32) -> [f64; 3] {
+    /// The documented model point of voxel (i, j, k) over [lo, hi], with
+    /// d depth levels.
+    fn documented(
+        lo: [f32; 3],
+        hi: [f32; 3],
+        isotropic: bool,
+        d: u32,
+        i: u32,
+        j: u32,
+        k: u32,
+    ) -> [f64; 3] {
         let c = |a: usize| 0.5 * (lo[a] as f64 + hi[a] as f64);
         let mut h = [0, 1, 2].map(|a| 0.5 * (hi[a] as f64 - lo[a] as f64));
         if isotropic {
             h[0] = h[0].max(h[1]);
             h[1] = h[0];
         }
-        let d = h.map(|h| 2.0 * h / N as f64);
+        let step = [N, N, d].map(f64::from);
         [
-            c(0) - h[0] + i as f64 * d[0],
-            c(1) + h[1] - (j + 1) as f64 * d[1],
-            c(2) - h[2] + k as f64 * d[2],
+            c(0) - h[0] + i as f64 * 2.0 * h[0] / step[0],
+            c(1) + h[1] - (j + 1) as f64 * 2.0 * h[1] / step[1],
+            c(2) - h[2] + k as f64 * 2.0 * h[2] / step[2],
         ]
     }
 
-    fn config(lo: [f32; 3], hi: [f32; 3], isotropic: bool) -> RenderConfig {
+    fn config(lo: [f32; 3], hi: [f32; 3], isotropic: bool, d: u32) -> RenderConfig {
         RenderConfig {
-            image_size: N.into(),
-            world_to_model: box_transform(lo, hi, false, isotropic),
+            image_size: VoxelSize::new(N, N, d),
+            world_to_model: box_transform(lo, hi, [N, N, d], false, isotropic),
         }
     }
 
@@ -590,32 +633,34 @@ mod tests {
     #[test]
     fn matrices_map_voxels_as_documented() {
         for isotropic in [false, true] {
-            let m = config(LO, HI, isotropic).mat();
-            for (i, j, k) in [
-                (0, 0, 0),
-                (N - 1, N - 1, N - 1),
-                (N / 2, N / 2, N / 2),
-                (3, 50, 17),
-            ] {
-                let p = m.transform_point(&nalgebra::Point3::new(i as f32, j as f32, k as f32));
-                let want = documented(LO, HI, isotropic, i, j, k);
-                for a in 0..3 {
-                    assert!(
-                        (p[a] as f64 - want[a]).abs() < 1e-5,
-                        "{isotropic} {i} {j} {k}: {p} {want:?}"
-                    );
+            for d in Z_VOXELS {
+                let m = config(LO, HI, isotropic, d).mat();
+                for (i, j, k) in [
+                    (0, 0, 0),
+                    (N - 1, N - 1, d - 1),
+                    (N / 2, N / 2, d / 2),
+                    (3, 50, 17),
+                ] {
+                    let p = m.transform_point(&nalgebra::Point3::new(i as f32, j as f32, k as f32));
+                    let want = documented(LO, HI, isotropic, d, i, j, k);
+                    for a in 0..3 {
+                        assert!(
+                            (p[a] as f64 - want[a]).abs() < 1e-5,
+                            "{isotropic} {d} {i} {j} {k}: {p} {want:?}"
+                        );
+                    }
                 }
             }
         }
     }
 
     /// Fidget's depths of the plane h = axis - at, which is inside below it.
-    fn render_plane(axis: Tree, at: f32, isotropic: bool) -> voxel::Image {
+    fn render_plane(axis: Tree, at: f32, isotropic: bool, d: u32) -> voxel::Image {
         let mut ctx = Context::new();
         let root = ctx.import(&(axis - at));
         let shape = VmShape::new(&ctx, root).unwrap();
         let bound: BoundShape<_, f32> = BoundShape::try_from(shape).unwrap();
-        config(LO, HI, isotropic).run(bound)
+        config(LO, HI, isotropic, d).run(bound)
     }
 
     #[test]
@@ -624,31 +669,33 @@ mod tests {
         // counts m inside, a centre sample would not.
         let m = 20u32;
         for isotropic in [false, true] {
-            let at = |a: usize| {
-                let p = documented(LO, HI, isotropic, m, N - 1 - m, m);
-                let q = documented(LO, HI, isotropic, m + 1, N - 2 - m, m + 1);
-                (0.75 * p[a] + 0.25 * q[a]) as f32
-            };
-            let x = render_plane(Tree::x(), at(0), isotropic);
-            let y = render_plane(Tree::y(), at(1), isotropic);
-            let z = render_plane(Tree::z(), at(2), isotropic);
-            for j in 0..N {
-                for i in 0..N {
-                    let o = (j * N + i) as usize;
-                    // x < at: columns i <= m are inside all the way up (saturated).
-                    assert_eq!(
-                        x[o].depth,
-                        if i <= m { N } else { 0 },
-                        "x {isotropic} {i} {j}"
-                    );
-                    // y < at: rows whose y = lo + (N - 1 - j) dy is sample m or below.
-                    assert_eq!(
-                        y[o].depth,
-                        if N - 1 - j <= m { N } else { 0 },
-                        "y {isotropic} {i} {j}"
-                    );
-                    // z < at: the topmost inside voxel is k = m, depth m + 1.
-                    assert_eq!(z[o].depth, m + 1, "z {isotropic} {i} {j}");
+            for d in Z_VOXELS {
+                let at = |a: usize| {
+                    let p = documented(LO, HI, isotropic, d, m, N - 1 - m, m);
+                    let q = documented(LO, HI, isotropic, d, m + 1, N - 2 - m, m + 1);
+                    (0.75 * p[a] + 0.25 * q[a]) as f32
+                };
+                let x = render_plane(Tree::x(), at(0), isotropic, d);
+                let y = render_plane(Tree::y(), at(1), isotropic, d);
+                let z = render_plane(Tree::z(), at(2), isotropic, d);
+                for j in 0..N {
+                    for i in 0..N {
+                        let o = (j * N + i) as usize;
+                        // x < at: columns i <= m are inside all the way up (saturated).
+                        assert_eq!(
+                            x[o].depth,
+                            if i <= m { d } else { 0 },
+                            "x {isotropic} {d} {i} {j}"
+                        );
+                        // y < at: rows whose y = lo + (N - 1 - j) dy is sample m or below.
+                        assert_eq!(
+                            y[o].depth,
+                            if N - 1 - j <= m { d } else { 0 },
+                            "y {isotropic} {d} {i} {j}"
+                        );
+                        // z < at: the topmost inside voxel is k = m, depth m + 1.
+                        assert_eq!(z[o].depth, m + 1, "z {isotropic} {d} {i} {j}");
+                    }
                 }
             }
         }
