@@ -37,22 +37,11 @@ macro(rangecast_find package)
   endif()
 endmacro()
 
-# rangecast_catalog: the Table 1 ray casters (every surface, arithmetic and
-# rounding; examples/catalog_render.hpp), compiled once, one arithmetic per
-# translation unit, for whichever of the renderer, the benchmarks and the
-# tests is built: each would otherwise compile the same casters again.
+# rangecast_catalog(): the library of the Table 1 ray casters (catalog/),
+# for whichever of the renderer, the benchmarks and the tests is built;
+# each part that links it calls this, and the first call adds it.
 function(rangecast_catalog)
-  if(TARGET rangecast_catalog)
-    return()
-  endif()
-  add_library(rangecast_catalog STATIC
-    ${PROJECT_SOURCE_DIR}/examples/catalog_render_ia.cpp
-    ${PROJECT_SOURCE_DIR}/examples/catalog_render_aa.cpp
-    ${PROJECT_SOURCE_DIR}/examples/catalog_render_raa.cpp)
-  target_include_directories(rangecast_catalog PUBLIC ${PROJECT_SOURCE_DIR}/examples)
-  target_link_libraries(rangecast_catalog PUBLIC rangecast::raycast PRIVATE rangecast_warnings)
-  # The tools preset builds everything else at -O1, the casters as release does.
-  if(RANGECAST_CATALOG_COMPILE_OPTIONS)
-    target_compile_options(rangecast_catalog PRIVATE ${RANGECAST_CATALOG_COMPILE_OPTIONS})
+  if(NOT TARGET rangecast_catalog)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/catalog ${PROJECT_BINARY_DIR}/catalog)
   endif()
 endfunction()

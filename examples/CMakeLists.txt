@@ -10,7 +10,7 @@ target_link_libraries(dependency PRIVATE rangecast::rangecast rangecast_warnings
 
 # The renderer: the Table 1 surfaces, or an equation given as text, into image
 # files. Its ray casters are compiled one arithmetic per translation unit for
-# the catalog (catalog_render.hpp) and in one of their own for equations
+# the catalog (catalog/catalog_render.hpp) and in one of their own for equations
 # (equation_render.hpp).
 rangecast_catalog()
 add_executable(rangecast-render render.cpp equation_render.cpp)

@@ -1,6 +1,6 @@
 // examples/equation_render.hpp: a user's equation in rangecast-render: its
 // ray casters (compiled in equation_render.cpp, a unit of their own, as the
-// catalog's are in catalog_render_*.cpp), the box a short search makes
+// catalog's are in catalog/catalog_render_*.cpp), the box a short search makes
 // plausible, and a camera that frames any box as the Table 1 views do.
 #pragma once
 

@@ -1,4 +1,4 @@
-// examples/catalog_render.hpp: a Table 1 surface rendered by name, with the
+// catalog/catalog_render.hpp: a Table 1 surface rendered by name, with the
 // arithmetic chosen at run time, compiled in one translation unit per
 // arithmetic (catalog_render_ia.cpp, _aa, _raa) so that the renderer builds
 // in parallel and no unit holds all eighteen ray casters of a rounding. The
