@@ -21,22 +21,6 @@
 
 namespace rangecast {
 
-namespace detail {
-
-/// The scalar constants of X are made from: X itself for double, else its
-/// innermost value_type (dual<interval<double>> has double).
-template <class X>
-struct packet_scalar {
-  using type = X;
-};
-template <class X>
-requires requires { typename X::value_type; }
-struct packet_scalar<X> {
-  using type = typename packet_scalar<typename X::value_type>::type;
-};
-
-} // namespace detail
-
 /// N values of the number type X, every operation of the shared API on all
 /// of them, each lane computing exactly what X alone computes.
 template <class X, std::size_t N>
@@ -46,7 +30,7 @@ class packet {
 public:
   using value_type = X; ///< the type of one lane
   /// The constants' type: X's innermost value type (double for interval<double>).
-  using scalar_type = typename detail::packet_scalar<X>::type;
+  using scalar_type = detail::innermost_scalar_t<X>;
   static constexpr std::size_t lanes = N; ///< the number of lanes
 
   /// Every lane X() (0 for double).

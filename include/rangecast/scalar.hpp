@@ -19,6 +19,23 @@
 
 namespace rangecast {
 
+namespace detail {
+/// The scalar of a number type: its innermost value_type (dual<interval<float>>
+/// has float), or the type itself for double and float: the constants a
+/// tape or a packet of X is made from.
+template <class X>
+struct innermost_scalar {
+  using type = X;
+};
+template <class X>
+requires requires { typename X::value_type; }
+struct innermost_scalar<X> {
+  using type = typename innermost_scalar<typename X::value_type>::type;
+};
+template <class X>
+using innermost_scalar_t = typename innermost_scalar<X>::type;
+} // namespace detail
+
 namespace detail::adl {
 // Each check and call sees only what ADL finds: the hidden friends. A
 // deleted function of the same name stops ordinary lookup here, so the

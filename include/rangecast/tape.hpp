@@ -41,19 +41,9 @@ namespace rangecast {
 
 namespace detail {
 
-/// The scalar of a number type: the innermost value_type (dual<interval<float>>
-/// has float), or the type itself for double and float.
+/// The scalar a tape's constants are made in for X (innermost_scalar_t).
 template <class X>
-struct tape_scalar {
-  using type = X;
-};
-template <class X>
-requires requires { typename X::value_type; }
-struct tape_scalar<X> {
-  using type = typename tape_scalar<typename X::value_type>::type;
-};
-template <class X>
-using tape_scalar_t = typename tape_scalar<X>::type;
+using tape_scalar_t = innermost_scalar_t<X>;
 
 } // namespace detail
 
@@ -394,11 +384,118 @@ bool may_leave_domain(const tape_instruction& i, const X& a, const X& b) {
 
 } // namespace detail
 
+namespace detail {
+
+/// What instruction i decides on its operands (a, and s[i.b]), for
+/// tape::run's recording: whether its value may be undefined somewhere on
+/// the region, and for a min or max, which operand wins there (the next of
+/// record's choices). Before i's output slot is written: it may be the
+/// slot of a dead operand's.
+template <class X, class Slots>
+RANGECAST_INLINE void record_instruction(const tape_instruction& i, const X& a, Slots& s,
+                                         tape_record& record, std::size_t& choice) {
+  const bool binary = is_binary(i.op), reads = i.op != tape_op::constant;
+  const bool pa = reads && record.partial[i.a], pb = binary && record.partial[i.b];
+  bool partial = pa || pb || (reads && may_leave_domain(i, a, s[i.b]));
+  if (i.op == tape_op::min || i.op == tape_op::max) {
+    const X& b = s[i.b];
+    const bool a_wins = i.op == tape_op::min ? certainly_le(a, b) : certainly_ge(a, b);
+    const bool b_wins = i.op == tape_op::min ? certainly_le(b, a) : certainly_ge(b, a);
+    tape_choice& c = record.choices[choice++];
+    // The loser must be defined on the whole region: else so is not h.
+    if (a_wins && !pb) {
+      c = tape_choice::left;
+      partial = pa;
+    } else if (b_wins && !pa) {
+      c = tape_choice::right;
+      partial = pb;
+    }
+    record.decided += c != tape_choice::both;
+  }
+  record.partial[i.out] = partial;
+}
+
+/// Instruction i on its operands (a, and s[i.b]), into out: one step of
+/// tape::run.
+template <class X, class Slots>
+RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slots& s) {
+  using S = tape_scalar_t<X>;
+  switch (i.op) {
+  case tape_op::variable:
+    break;
+  case tape_op::constant:
+    out = X(S(i.c));
+    break;
+  case tape_op::add:
+    out = a + s[i.b];
+    break;
+  case tape_op::sub:
+    out = a - s[i.b];
+    break;
+  case tape_op::mul:
+    out = a * s[i.b];
+    break;
+  case tape_op::div:
+    out = a / s[i.b];
+    break;
+  case tape_op::add_c:
+    out = a + S(i.c);
+    break;
+  case tape_op::sub_c:
+    out = a - S(i.c);
+    break;
+  case tape_op::rsub_c:
+    out = S(i.c) - a;
+    break;
+  case tape_op::mul_c:
+    out = S(i.c) * a;
+    break;
+  case tape_op::div_c:
+    out = a / S(i.c);
+    break;
+  case tape_op::rdiv_c:
+    out = S(i.c) / a;
+    break;
+  case tape_op::neg:
+    out = -a;
+    break;
+  case tape_op::sqr:
+    out = sqr(a);
+    break;
+  case tape_op::pow:
+    out = pow(a, i.n);
+    break;
+  case tape_op::sqrt:
+    out = sqrt(a);
+    break;
+  case tape_op::exp:
+    out = exp(a);
+    break;
+  case tape_op::log:
+    out = log(a);
+    break;
+  case tape_op::sin:
+    out = sin(a);
+    break;
+  case tape_op::cos:
+    out = cos(a);
+    break;
+  case tape_op::abs:
+    out = abs(a);
+    break;
+  case tape_op::min:
+    out = min(a, s[i.b]);
+    break;
+  case tape_op::max:
+    out = max(a, s[i.b]);
+    break;
+  }
+}
+
+} // namespace detail
+
 template <bool Record, class X>
 X tape::run(const X& x, const X& y, const X& z, detail::tape_record* record) const {
-  using detail::tape_choice;
-  using detail::tape_op;
-  using S = detail::tape_scalar_t<X>;
   detail::tape_slots<X> s(slot_count_);
   s[0] = x;
   s[1] = y;
@@ -410,98 +507,8 @@ X tape::run(const X& x, const X& y, const X& z, detail::tape_record* record) con
   for (const detail::tape_instruction& i : code_) {
     X& out = s[i.out]; // never an operand's slot
     const X& a = s[i.a];
-    if constexpr (Record) {
-      // Before out is written: out may be the slot of a dead operand's.
-      const bool binary = detail::is_binary(i.op), reads = i.op != tape_op::constant;
-      const bool pa = reads && record->partial[i.a], pb = binary && record->partial[i.b];
-      bool partial = pa || pb || (reads && detail::may_leave_domain(i, a, s[i.b]));
-      if (i.op == tape_op::min || i.op == tape_op::max) {
-        const X& b = s[i.b];
-        const bool a_wins = i.op == tape_op::min ? certainly_le(a, b) : certainly_ge(a, b);
-        const bool b_wins = i.op == tape_op::min ? certainly_le(b, a) : certainly_ge(b, a);
-        tape_choice& c = record->choices[choice++];
-        // The loser must be defined on the whole region: else so is not h.
-        if (a_wins && !pb) {
-          c = tape_choice::left;
-          partial = pa;
-        } else if (b_wins && !pa) {
-          c = tape_choice::right;
-          partial = pb;
-        }
-        record->decided += c != tape_choice::both;
-      }
-      record->partial[i.out] = partial;
-    }
-    switch (i.op) {
-    case tape_op::variable:
-      break;
-    case tape_op::constant:
-      out = X(S(i.c));
-      break;
-    case tape_op::add:
-      out = a + s[i.b];
-      break;
-    case tape_op::sub:
-      out = a - s[i.b];
-      break;
-    case tape_op::mul:
-      out = a * s[i.b];
-      break;
-    case tape_op::div:
-      out = a / s[i.b];
-      break;
-    case tape_op::add_c:
-      out = a + S(i.c);
-      break;
-    case tape_op::sub_c:
-      out = a - S(i.c);
-      break;
-    case tape_op::rsub_c:
-      out = S(i.c) - a;
-      break;
-    case tape_op::mul_c:
-      out = S(i.c) * a;
-      break;
-    case tape_op::div_c:
-      out = a / S(i.c);
-      break;
-    case tape_op::rdiv_c:
-      out = S(i.c) / a;
-      break;
-    case tape_op::neg:
-      out = -a;
-      break;
-    case tape_op::sqr:
-      out = sqr(a);
-      break;
-    case tape_op::pow:
-      out = pow(a, i.n);
-      break;
-    case tape_op::sqrt:
-      out = sqrt(a);
-      break;
-    case tape_op::exp:
-      out = exp(a);
-      break;
-    case tape_op::log:
-      out = log(a);
-      break;
-    case tape_op::sin:
-      out = sin(a);
-      break;
-    case tape_op::cos:
-      out = cos(a);
-      break;
-    case tape_op::abs:
-      out = abs(a);
-      break;
-    case tape_op::min:
-      out = min(a, s[i.b]);
-      break;
-    case tape_op::max:
-      out = max(a, s[i.b]);
-      break;
-    }
+    if constexpr (Record) detail::record_instruction(i, a, s, *record, choice);
+    detail::execute(i, out, a, s);
   }
   return s[result_slot_];
 }
