@@ -1128,14 +1128,37 @@ inline expression parse(std::string_view equation) {
 
 inline expression parse_vm(std::string_view text) { return detail::vm_parser(text).parse(); }
 
-/// Writes the tree below the root with an explicit stack (a long sum is a
-/// deep tree), each operand in parentheses only where the grammar needs
-/// them to read back the same tree.
-inline std::string to_string(const expression& e) {
-  using detail::tape_op;
-  // Precedence: 1 sums, 2 products, 3 unary minus (and negative constants),
-  // 4 powers, 5 atoms.
-  const auto level = [&](const detail::tape_node& n) {
+namespace detail {
+
+/// to_string's writer: the tree below a node of an expression's SSA nodes,
+/// with an explicit stack (a long sum is a deep tree), each operand in
+/// parentheses only where the grammar needs them to read back the same tree.
+class expression_writer {
+public:
+  explicit expression_writer(const std::vector<tape_node>& nodes) noexcept : nodes_(nodes) {}
+
+  /// The tree below node `root`, as text.
+  std::string write(std::uint32_t root) {
+    operand(root, 1, false);
+    while (!stack_.empty()) {
+      const task t = stack_.back();
+      stack_.pop_back();
+      if (t.what == task::write_text) {
+        out_ += t.text;
+      } else if (t.what == task::write_number) {
+        const bool parens = t.right && std::signbit(t.c);
+        out_ += parens ? concat("(", shortest(t.c), ")") : shortest(t.c);
+      } else {
+        node(t);
+      }
+    }
+    return std::move(out_);
+  }
+
+private:
+  /// Precedence: 1 sums, 2 products, 3 unary minus (and negative constants),
+  /// 4 powers, 5 atoms.
+  static int precedence(const tape_node& n) noexcept {
     switch (n.op) {
     case tape_op::add:
     case tape_op::sub:
@@ -1159,10 +1182,11 @@ inline std::string to_string(const expression& e) {
     default:
       return 5;
     }
-  };
-  // What is left to write, last first: text, a number, or a node that needs
-  // precedence `least` to go without parentheses. On the right of a binary
-  // operator a minus sign is parenthesized too (x - (-y), 4*(-x)).
+  }
+
+  /// What is left to write, last first: text, a number, or a node that needs
+  /// precedence `least` to go without parentheses. On the right of a binary
+  /// operator a minus sign is parenthesized too (x - (-y), 4*(-x)).
   struct task {
     enum { write_text, write_number, write_node } what;
     std::string_view text;
@@ -1171,44 +1195,29 @@ inline std::string to_string(const expression& e) {
     int least;
     bool right;
   };
-  std::vector<task> stack;
-  const auto text = [&](std::string_view s) {
-    stack.push_back({task::write_text, s, 0, 0, 0, false});
-  };
-  const auto number = [&](double c, bool right) {
-    stack.push_back({task::write_number, {}, c, 0, 0, right});
-  };
-  const auto operand = [&](std::uint32_t i, int least, bool right) {
-    stack.push_back({task::write_node, {}, 0, i, least, right});
-  };
-  std::string out;
-  operand(e.root_, 1, false);
-  while (!stack.empty()) {
-    const task t = stack.back();
-    stack.pop_back();
-    if (t.what == task::write_text) {
-      out += t.text;
-      continue;
-    }
-    if (t.what == task::write_number) {
-      const bool parens = t.right && std::signbit(t.c);
-      out += parens ? detail::concat("(", detail::shortest(t.c), ")") : detail::shortest(t.c);
-      continue;
-    }
-    const detail::tape_node& n = e.nodes_[t.node];
-    const int l = level(n);
+  void text(std::string_view s) { stack_.push_back({task::write_text, s, 0, 0, 0, false}); }
+  void number(double c, bool right) { stack_.push_back({task::write_number, {}, c, 0, 0, right}); }
+  void operand(std::uint32_t i, int least, bool right) {
+    stack_.push_back({task::write_node, {}, 0, i, least, right});
+  }
+
+  /// Node t.node: in parentheses if its precedence is below t.least, else
+  /// its operator and operands (pushed last first).
+  void node(const task& t) {
+    const tape_node& n = nodes_[t.node];
+    const int l = precedence(n);
     if (l < t.least || (t.right && l == 3)) {
       text(")");
       operand(t.node, 1, false);
       text("(");
-      continue;
+      return;
     }
     switch (n.op) {
     case tape_op::variable:
-      out += char('x' + n.n);
+      out_ += char('x' + n.n);
       break;
     case tape_op::constant:
-      out += detail::shortest(n.c);
+      out_ += shortest(n.c);
       break;
     case tape_op::add:
     case tape_op::sub:
@@ -1254,17 +1263,28 @@ inline std::string to_string(const expression& e) {
       break;
     default: // the functions
       text(")");
-      if (detail::is_binary(n.op)) {
+      if (is_binary(n.op)) {
         operand(n.b, 1, false);
         text(", ");
       }
       operand(n.a, 1, false);
       text("(");
-      text(detail::name_of(n.op));
+      text(name_of(n.op));
       break;
     }
   }
-  return out;
+
+  const std::vector<tape_node>& nodes_;
+  std::vector<task> stack_;
+  std::string out_;
+};
+
+} // namespace detail
+
+/// Writes the tree below the root, each operand in parentheses only where
+/// the grammar needs them to read back the same tree.
+inline std::string to_string(const expression& e) {
+  return detail::expression_writer(e.nodes_).write(e.root_);
 }
 
 } // namespace rangecast
