@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -505,6 +506,19 @@ bool proves_sign_change(const X& fx, typename X::symbol_type s, typename X::valu
   return (at_lo_max < 0 && at_hi_min > 0) || (at_lo_min > 0 && at_hi_max < 0);
 }
 
+/// AA turns an overflow anywhere into "entire", where IA keeps the bounded
+/// side: where an affine form's range is unbounded, IA gets a second say.
+/// enclose() gives the same function's enclosure over the same domain in
+/// IA: whether it excludes 0, and with `bounded`, whether it is bounded
+/// (the root search's test of continuity). The root search and the tile
+/// pass (beam.hpp) both ask it.
+template <class Enclose>
+bool second_say_excludes(const Enclose& enclose, bool* bounded = nullptr) {
+  const auto range = enclose();
+  if (bounded) *bounded = range.is_bounded();
+  return !contains(range, typename std::remove_cvref_t<decltype(range)>::value_type(0));
+}
+
 /// A function some of whose versions are shorter on part of the domain
 /// (along_ray over a tape: the tape shrunk to a piece). The search selects
 /// the version a piece runs by its level, evaluates it recording what it
@@ -544,141 +558,40 @@ public:
   /// The next root in increasing order; nullopt once the domain is
   /// exhausted. A budget root is the last one.
   std::optional<root_estimate<T>> next() {
-    auto& stack = stack_;
-    const auto t_symbol = t_symbol_;
-    while (!stack.empty()) {
-      // Plain variables, not a structured binding: the lambdas below read
-      // them, which Clang allows from version 16 on only.
-      const auto piece = stack.pop();
-      T lo = piece.lo, hi = piece.hi;
-      const std::uint32_t level = piece.level;
+    while (!stack_.empty()) {
+      const auto popped = stack_.pop();
+      piece p{popped.lo, popped.hi, popped.lo, popped.hi, popped.level, popped.level};
       if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
-        stack = {};
-        return root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, b_), root_status::budget};
+        stack_ = {};
+        return root_estimate<T>{std::midpoint(p.lo, p.hi), interval<T>(p.lo, b_),
+                                root_status::budget};
       }
-
       // Inside a piece under refinement (an unproven candidate being
       // searched again), the tighter tolerance.
-      if (!(hi <= refine_hi_)) refine_hi_ = -inf;
-      const T tolerance = hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
+      if (!(p.hi <= refine_hi_)) refine_hi_ = -inf;
+      p.tolerance = p.hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
 
       // 1. The range test: no zero in F means no root in the piece.
-      const unsigned clips = domain_clips;
-      const T piece_lo = lo, piece_hi = hi;
-      const X fx = [&] {
-        if constexpr (piecewise) {
-          f_.select(level);
-          return X(f_.recording(variable(lo, hi, t_symbol)));
-        } else {
-          return f_(variable(lo, hi, t_symbol));
-        }
-      }();
-      ++stats_.f_evaluations;
-      if (!contains(to_interval(fx), T(0))) continue;
-      // What the pieces split off this one run: f shrunk to it, if it shrinks.
-      std::uint32_t child = level;
-      bool shrunk = false;
-      const auto inner = [&] {
-        if constexpr (piecewise)
-          if (!shrunk) {
-            shrunk = true;
-            child = f_.shrunk_level();
-          }
-        return child;
-      };
-      // Only where f is continuous can a sign change prove a root: a bounded
-      // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
-      // root), and no clipped operand means no edge of f's domain.
-      bool bounded = to_interval(fx).is_bounded();
-      if constexpr (affine_form<X>) {
-        // AA turns an overflow anywhere into "entire"; IA keeps the bounded
-        // side, so where AA sees nothing it gets a second opinion.
-        if (!bounded) {
-          ++stats_.f_evaluations;
-          const point second = points_.evaluate(lo, hi);
-          if (!contains(second, T(0))) continue;
-          bounded = second.is_bounded();
-        }
-      }
-      const bool continuous = bounded && domain_clips == clips;
-      if constexpr (affine_form<X>)
-        if (opt_.narrowing && !narrow(fx, t_symbol, lo, hi)) continue;
-
+      const std::optional<X> fx = range_test(p);
+      if (!fx) continue;
       // 2. Small enough, or not splittable: a candidate.
-      const T m = std::midpoint(lo, hi);
-      const bool small = hi - lo < tolerance;
-      if (small || !(lo < m && m < hi)) {
-        // The form itself may prove a root in the piece it was evaluated on,
-        // which narrowing showed to hold no root outside [lo, hi]: no sign
-        // test needed. Only a form rounded outward proves anything.
-        if constexpr (affine_form<X> && X::rounding_type::encloses) {
-          if (opt_.verify && continuous) {
-            const auto [m0, r0] = center_radius(piece_lo, piece_hi);
-            if (proves_sign_change(fx, t_symbol, m0, r0, piece_lo, piece_hi))
-              return points_.proven(lo, hi);
-          }
-        }
-        // Else, narrowed down to a candidate from a piece that was none: the
-        // narrowed piece gets an inclusion of its own, which may exclude it
-        // (the parallelogram of 1/(t - 1) far from the pole reaches 0 at a
-        // piece's end, where f is nowhere near it).
-        // (Under outward rounding only: an unrounded inclusion of the
-        // sliver could exclude its root by rounding.)
-        if (X::rounding_type::encloses && (lo != piece_lo || hi != piece_hi)) {
-          const T piece_m = std::midpoint(piece_lo, piece_hi);
-          if (!(piece_hi - piece_lo < tolerance) && piece_lo < piece_m && piece_m < piece_hi) {
-            stack.push(lo, hi, inner());
-            continue;
-          }
-        }
-        const auto r = points_.candidate(
-            lo, hi, small ? root_status::tolerance : root_status::resolution, continuous);
-        // Neither proven nor excluded: search the piece again at the tighter
-        // tolerance first (once: not inside a piece already refined).
-        if (r && r->status == root_status::tolerance && opt_.verify &&
-            opt_.unproven_refinement < 1 && refine_hi_ == -inf && lo < m && m < hi) {
-          refine_hi_ = hi;
-          refined_tolerance_ = T(opt_.tolerance * opt_.unproven_refinement);
-          stack.push(m, hi, inner());
-          stack.push(lo, m, child);
-          ++stats_.subdivisions;
-          continue;
-        }
-        // Unproven inside a refined piece: the rest of that piece, whose
-        // roots the refinement did not exclude, with the finer estimate.
-        if (r && r->status != root_status::verified && refine_hi_ != -inf)
-          return root_estimate<T>{r->t, interval<T>(r->enclosure.lower(), refine_hi_),
-                                  root_status::tolerance};
-        if (r) return r;
+      const T m = std::midpoint(p.lo, p.hi);
+      const bool small = p.hi - p.lo < p.tolerance;
+      if (small || !(p.lo < m && m < p.hi)) {
+        if (auto r = candidate_of(p, *fx, m, small)) return r;
         continue;
       }
-
       // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
-      if (opt_.method != root_method::pure && continuous) {
-        ++stats_.g_evaluations;
-        if (points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol)))) {
-          const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
-          if (s_lo * s_hi > 0) continue; // monotone, no sign change: no root
-          if (s_lo * s_hi < 0) {
-            auto r = points_.refine(lo, hi, s_lo);
-            // The budget cut the refinement short: a budget root, the last,
-            // holding what is left of the domain.
-            if (r.status == root_status::budget) {
-              stack = {};
-              r.enclosure = interval<T>(lo, b_);
-              r.unique = false;
-            }
-            return r;
-          }
-          // A sign too close to 0 to tell: keep splitting.
+      if (opt_.method != root_method::pure && p.continuous) {
+        std::optional<root_estimate<T>> r;
+        if (decided_by_signs(p, r)) {
+          if (r) return r;
+          continue;
         }
       }
-
       // 4. Split, left half on top so that roots come out in order.
-      stack.push(m, hi, inner());
-      stack.push(lo, m, child);
-      ++stats_.subdivisions;
-      stats_.max_depth = std::max(stats_.max_depth, stack.size());
+      split(p, m);
+      stats_.max_depth = std::max(stats_.max_depth, stack_.size());
     }
     return std::nullopt;
   }
@@ -686,6 +599,137 @@ public:
 private:
   static constexpr T inf = std::numeric_limits<T>::infinity();
   static constexpr bool piecewise = piecewise_function<F, X>;
+
+  /// The piece being searched: [lo, hi], narrowed from [piece_lo,
+  /// piece_hi] as it came off the stack; the level of f's version it runs
+  /// (piecewise_function) and `child`, its split halves' (f shrunk to it,
+  /// made on the first use: child_level).
+  struct piece {
+    T lo, hi, piece_lo, piece_hi;
+    std::uint32_t level, child;
+    bool shrunk = false;
+    T tolerance = 0;
+    bool continuous = false; ///< f has no pole and no domain edge on it
+  };
+
+  /// The level of the version of f that p's halves run.
+  std::uint32_t child_level(piece& p) {
+    if constexpr (piecewise)
+      if (!p.shrunk) {
+        p.shrunk = true;
+        p.child = f_.shrunk_level();
+      }
+    return p.child;
+  }
+
+  /// F on p; nullopt where it excludes 0 (IA's second say included), or
+  /// where narrowing leaves nothing of p. Sets p.continuous and narrows p.
+  RANGECAST_INLINE std::optional<X> range_test(piece& p) {
+    const unsigned clips = domain_clips;
+    const X fx = [&] {
+      if constexpr (piecewise) {
+        f_.select(p.level);
+        return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
+      } else {
+        return f_(variable(p.lo, p.hi, t_symbol_));
+      }
+    }();
+    ++stats_.f_evaluations;
+    if (!contains(to_interval(fx), T(0))) return std::nullopt;
+    // Only where f is continuous can a sign change prove a root: a bounded
+    // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
+    // root), and no clipped operand means no edge of f's domain.
+    bool bounded = to_interval(fx).is_bounded();
+    if constexpr (affine_form<X>) {
+      if (!bounded) {
+        ++stats_.f_evaluations;
+        if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded))
+          return std::nullopt;
+      }
+    }
+    p.continuous = bounded && domain_clips == clips;
+    if constexpr (affine_form<X>)
+      if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) return std::nullopt;
+    return fx;
+  }
+
+  /// Step 2: p is below the tolerance (`small`) or cannot be split at its
+  /// midpoint m. Its root, if it is one; nullopt where it holds none or was
+  /// pushed back to be searched again.
+  std::optional<root_estimate<T>> candidate_of(piece& p, const X& fx, T m, bool small) {
+    const T lo = p.lo, hi = p.hi;
+    // The form itself may prove a root in the piece it was evaluated on,
+    // which narrowing showed to hold no root outside [lo, hi]: no sign
+    // test needed. Only a form rounded outward proves anything.
+    if constexpr (affine_form<X> && X::rounding_type::encloses) {
+      if (opt_.verify && p.continuous) {
+        const auto [m0, r0] = center_radius(p.piece_lo, p.piece_hi);
+        if (proves_sign_change(fx, t_symbol_, m0, r0, p.piece_lo, p.piece_hi))
+          return points_.proven(lo, hi);
+      }
+    } else {
+      (void)fx;
+    }
+    // Else, narrowed down to a candidate from a piece that was none: the
+    // narrowed piece gets an inclusion of its own, which may exclude it
+    // (the parallelogram of 1/(t - 1) far from the pole reaches 0 at a
+    // piece's end, where f is nowhere near it).
+    // (Under outward rounding only: an unrounded inclusion of the
+    // sliver could exclude its root by rounding.)
+    if (X::rounding_type::encloses && (lo != p.piece_lo || hi != p.piece_hi)) {
+      const T piece_m = std::midpoint(p.piece_lo, p.piece_hi);
+      if (!(p.piece_hi - p.piece_lo < p.tolerance) && p.piece_lo < piece_m &&
+          piece_m < p.piece_hi) {
+        stack_.push(lo, hi, child_level(p));
+        return std::nullopt;
+      }
+    }
+    const auto r = points_.candidate(
+        lo, hi, small ? root_status::tolerance : root_status::resolution, p.continuous);
+    // Neither proven nor excluded: search the piece again at the tighter
+    // tolerance first (once: not inside a piece already refined).
+    if (r && r->status == root_status::tolerance && opt_.verify && opt_.unproven_refinement < 1 &&
+        refine_hi_ == -inf && lo < m && m < hi) {
+      refine_hi_ = hi;
+      refined_tolerance_ = T(opt_.tolerance * opt_.unproven_refinement);
+      split(p, m);
+      return std::nullopt;
+    }
+    // Unproven inside a refined piece: the rest of that piece, whose
+    // roots the refinement did not exclude, with the finer estimate.
+    if (r && r->status != root_status::verified && refine_hi_ != -inf)
+      return root_estimate<T>{r->t, interval<T>(r->enclosure.lower(), refine_hi_),
+                              root_status::tolerance};
+    return r;
+  }
+
+  /// Step 3 (the hybrid methods): on a piece where G excludes 0, the ends'
+  /// signs decide: true if they did, with `root` the root refined between
+  /// them (or nullopt: the same sign, no root). False: keep splitting.
+  bool decided_by_signs(piece& p, std::optional<root_estimate<T>>& root) {
+    const T lo = p.lo, hi = p.hi;
+    ++stats_.g_evaluations;
+    if (!points_.excludes_zero(slope_range(f_, variable(lo, hi, t_symbol_)))) return false;
+    const int s_lo = points_.sign_at(lo), s_hi = points_.sign_at(hi);
+    if (s_lo * s_hi > 0) return true;     // monotone, no sign change: no root
+    if (!(s_lo * s_hi < 0)) return false; // a sign too close to 0 to tell
+    root = points_.refine(lo, hi, s_lo);
+    // The budget cut the refinement short: a budget root, the last,
+    // holding what is left of the domain.
+    if (root->status == root_status::budget) {
+      stack_ = {};
+      root->enclosure = interval<T>(lo, b_);
+      root->unique = false;
+    }
+    return true;
+  }
+
+  /// Pushes p's halves at m, left on top.
+  void split(piece& p, T m) {
+    stack_.push(m, p.hi, child_level(p));
+    stack_.push(p.lo, m, p.child);
+    ++stats_.subdivisions;
+  }
 
   /// t on [lo, hi] in X; for affine t0 + t1 e on the held symbol.
   template <class Symbol>
