@@ -71,20 +71,17 @@ std::vector<std::string> surface_names() {
 /// The contact sheets of --surface all: three surfaces a row.
 constexpr int sheet_columns = 3;
 
-/// The largest side render() accepts.
-constexpr int max_side = 1 << 20;
-
-/// "512" or "640x480", each side 1..max_side.
+/// "512" or "640x480", each side 1..max_image_side.
 std::pair<int, int> parse_size(const std::string& text) {
   const auto bad = [&] {
     return usage_error("--size must be N or WxH with positive integers up to " +
-                       std::to_string(max_side) + ", got '" + text + "'");
+                       std::to_string(max_image_side) + ", got '" + text + "'");
   };
   const auto side = [&](const std::string& s) {
     if (s.empty() || s.size() > 7 || s.find_first_not_of("0123456789") != std::string::npos)
       throw bad();
     const int v = std::stoi(s);
-    if (v < 1 || v > max_side) throw bad();
+    if (v < 1 || v > max_image_side) throw bad();
     return v;
   };
   const auto x = text.find('x');

@@ -116,6 +116,11 @@ decltype(auto) with_arithmetic(arithmetic a, rounding_mode r, F&& f) {
 /// smallest in [1, top], stall in (0, 1e6], budget in [1, 1e6].
 using beam_settings = detail::beam_settings;
 
+/// The largest width or height render() accepts, in pixels: the sides fit
+/// image_plane's int arithmetic; the memory a size needs is the caller's to
+/// judge (frame::bytes_per_pixel), allocation failures say it.
+inline constexpr int max_image_side = 1 << 20;
+
 /// A rectangle of a frame's pixels: columns [x0, x1), rows [y0, y1).
 struct pixel_rect {
   ///@{
@@ -441,11 +446,8 @@ first_root_result<double> cast_ray(const H& h, const glm::dvec3& origin, const g
 namespace detail {
 
 inline void check(const render_options& o) {
-  // Sides fit the image_plane's int arithmetic; the memory a size needs is
-  // the caller's to judge (frame::bytes_per_pixel), allocation failures say it.
-  constexpr int max_side = 1 << 20;
-  if (o.width <= 0 || o.height <= 0 || o.width > max_side || o.height > max_side)
-    throw std::invalid_argument("render: image size must be 1.." + std::to_string(max_side) +
+  if (o.width <= 0 || o.height <= 0 || o.width > max_image_side || o.height > max_image_side)
+    throw std::invalid_argument("render: image size must be 1.." + std::to_string(max_image_side) +
                                 " per side, got " + std::to_string(o.width) + "x" +
                                 std::to_string(o.height));
   if (!(o.tolerance > 0 && o.tolerance < 1))
