@@ -1085,38 +1085,43 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
 
 } // namespace detail
 
-/// Renders h = 0 as seen in scene s with inclusions of type X: one ray
-/// caster compiled, for X alone; options.arith and options.rounding are not
-/// read (X says both). Or, with a rounding policy for X
-/// (render<rounding::outward>), the arithmetic options.arith names under
-/// that rounding: three ray casters. h must be an implicit_surface for X; a
-/// callable of another shape is refused with one readable error. h is
-/// called from options.threads threads concurrently (implicit_surface).
-/// Throws std::invalid_argument for a bad size, tolerance or scene.
+/// Renders h = 0 as seen in scene s with inclusions of number type X (an
+/// interval<double, R>, affine<double, N, R, A> or reduced_affine<double,
+/// K, R, A>): one ray caster compiled, for X alone; options.arith and
+/// options.rounding are not read (X says both). h must be an
+/// implicit_surface for X; a callable of another shape is refused with one
+/// readable error. h is called from options.threads threads concurrently
+/// (implicit_surface). Throws std::invalid_argument for a bad size,
+/// tolerance or scene.
 template <class X, class H>
+requires(!rounding_policy<X>) frame
+    render(const H& h, const scene& s, const render_options& o = {}) {
+  static_assert(
+      inclusion_number<X>,
+      "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
+      "or a rounding policy");
+  static_assert(!inclusion_number<X> || implicit_surface<H, X>,
+                "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
+  if constexpr (implicit_surface<H, X>)
+    return detail::render_frame<X>(h, s, o);
+  else
+    return {};
+}
+
+/// Renders h = 0 as seen in scene s with the arithmetic options.arith names
+/// under rounding policy R (render<rounding::outward>, number_type_t): the
+/// three ray casters of that rounding compiled, one chosen at run time;
+/// options.rounding is not read (R says it). Otherwise as render<X>.
+template <rounding_policy R, class H>
 frame render(const H& h, const scene& s, const render_options& o = {}) {
-  if constexpr (rounding_policy<X>) {
-    // One check for the three ray casters, so that a wrong h gives one error.
-    static_assert(implicit_surface<H, interval<double, X>>,
-                  "rangecast::render: " RANGECAST_SURFACE_SHAPE);
-    if constexpr (implicit_surface<H, interval<double, X>>)
-      return with_arithmetic<X>(
-          o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
-    else
-      return frame{};
-  } else {
-    static_assert(
-        inclusion_number<X>,
-        "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
-        "or a rounding policy");
-    static_assert(!inclusion_number<X> || implicit_surface<H, X>,
-                  "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
-    if constexpr (implicit_surface<H, X>) {
-      return detail::render_frame<X>(h, s, o);
-    } else {
-      return {};
-    }
-  }
+  // One check for the three ray casters, so that a wrong h gives one error.
+  static_assert(implicit_surface<H, interval<double, R>>,
+                "rangecast::render: " RANGECAST_SURFACE_SHAPE);
+  if constexpr (implicit_surface<H, interval<double, R>>)
+    return with_arithmetic<R>(
+        o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
+  else
+    return {};
 }
 
 /// Renders h = 0 as seen in scene s, with the arithmetic and rounding that
