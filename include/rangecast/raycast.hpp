@@ -240,8 +240,8 @@ struct frame {
   std::vector<float> instructions;
   std::vector<pixel_status> status;   ///< what each pixel's search found
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
-  /// With beams: 1 + the level of the tile whose front the pixel's search
-  /// started from (1: the top tile, 2: a quarter of it, ...); 0 otherwise.
+  /// With beams: the level of the tile whose front the pixel's search
+  /// started from (1: the top tile, 2: a quarter of it, ...); 0 without.
   std::vector<std::uint8_t> beam_level;
   render_totals totals; ///< the sums over the pixels, and the time taken
 
@@ -828,32 +828,20 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
     job.out.totals.instructions += p.instructions;
 }
 
-/// The depths along F of ray r's search domain, and dir . F enclosed.
-inline void set_depths(const image_plane& plane, beam_ray& r) {
-  // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
-  const glm::dvec3 p = r.dir * plane.forward;
-  const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
-                                        (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
-  r.forward = interval<double>(q - e, q + e);
-  // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above
-  // its enclosure's width wherever beams serve (beams_serve): one
-  // product per end.
-  r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
-  r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
-}
-
 /// The rays of the pixels of tile t, for the tile pass: directions, search
 /// domains, and their depths along F; one ray at a time, the reference
-/// tile_rays_in_lanes must equal.
-inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
+/// beam_rays_in_lanes must equal.
+inline void beam_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
                          const double* vs, std::vector<beam_ray>& rays) {
-  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  rays.clear(); // then row-major, as pixel_tile::index counts
   for (int j = t.j0; j < t.j1; ++j)
     for (int i = t.i0; i < t.i1; ++i) {
-      beam_ray& r = rays[t.index(i, j)];
-      r.dir = job.plane.direction(us[i], vs[j]);
-      if (ray_domain_of(job.s, job.o, job.far, job.plane.origin(i, j), r.dir, r.t0, r.t1))
-        set_depths(job.plane, r);
+      const glm::dvec3 dir = job.plane.direction(us[i], vs[j]);
+      double t0 = 0, t1 = -1;
+      if (ray_domain_of(job.s, job.o, job.far, job.plane.origin(i, j), dir, t0, t1))
+        rays.emplace_back(dir, t0, t1, job.plane.forward);
+      else
+        rays.emplace_back(dir);
     }
 }
 
@@ -863,10 +851,10 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
 /// from one pixel to the next, so that the divisions and square roots of
 /// the row overlap (and -O3 makes the divisions SIMD), where one ray at a
 /// time waits for each in turn.
-inline void tile_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
+inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
                                const double* vs, std::vector<beam_ray>& rays) {
   constexpr int ray_lanes = 16;
-  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  rays.clear(); // then row-major, as pixel_tile::index counts
   const image_plane& plane = job.plane;
   const bool in_box = job.o.domain == ray_domain::box;
   const box& b = job.s.bounds;
@@ -900,12 +888,11 @@ inline void tile_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
             exit[k] = last < exit[k] ? last : exit[k];
           }
       for (int k = 0; k < n; ++k) {
-        beam_ray& r = rays[t.index(i0 + k, j)];
-        r.dir = glm::dvec3(w[0][k], w[1][k], w[2][k]);
-        if (!(enter[k] <= exit[k])) continue;
-        r.t0 = enter[k];
-        r.t1 = exit[k];
-        set_depths(plane, r);
+        const glm::dvec3 dir(w[0][k], w[1][k], w[2][k]);
+        if (enter[k] <= exit[k])
+          rays.emplace_back(dir, enter[k], exit[k], plane.forward);
+        else
+          rays.emplace_back(dir);
       }
     }
 }
@@ -938,7 +925,7 @@ struct leaf_caster {
       for (int i = t.i0; i < t.i1; ++i) {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
-        searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared,
+        searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared_cost,
                               r.shared_instructions, counter, normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
@@ -1023,9 +1010,9 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
         if (o.packets && !job.plane.ortho) // parallel rays: one direction, per-pixel origins
-          tile_rays_in_lanes(job, top, us.data(), vs.data(), rays);
+          beam_rays_in_lanes(job, top, us.data(), vs.data(), rays);
         else
-          tile_rays_of(job, top, us.data(), vs.data(), rays);
+          beam_rays_of(job, top, us.data(), vs.data(), rays);
         const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, job.plane.ortho, us.data(), vs.data(),
@@ -1041,7 +1028,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
-            job.out.beam_level[job.index(i, j)] = cast_leaf.ray(i, j).level;
+            job.out.beam_level[job.index(i, j)] = cast_leaf.ray(i, j).tile_level;
       },
       o.progress, o.cancel);
   job.out.totals.cancelled = !complete;

@@ -178,9 +178,30 @@ struct beam_ray {
   double s0 = 0, s1 = -1;         ///< the depths of t0 and t1, rounded outward
   double front = 0;               ///< every depth s below this is proven empty
   double reach = 0;               ///< the end of the last chunk not proven empty
-  double shared = 0;              ///< tile evaluations shared out to this pixel
+  double shared_cost = 0;         ///< the tile inclusions shared out to this pixel
   double shared_instructions = 0; ///< and the tape instructions they ran
-  std::uint8_t level = 0;         ///< 1 + the level of the tile whose front it got
+  /// The level of the tile whose front it got: 1 the top tile, 2 a quarter
+  /// of it, ...; 0 before the pass.
+  std::uint8_t tile_level = 0;
+
+  beam_ray() = default;
+  /// A ray of unit direction dir that misses the box: nothing to search.
+  explicit beam_ray(const glm::dvec3& dir) noexcept : dir(dir) {}
+  /// The ray of unit direction dir searched on [t0, t1] (0 <= t0 <= t1), F
+  /// the camera's forward axis: its depths along F.
+  beam_ray(const glm::dvec3& dir, double t0, double t1, const glm::dvec3& f) noexcept
+      : dir(dir), t0(t0), t1(t1) {
+    // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
+    const glm::dvec3 p = dir * f;
+    const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
+                                          (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+    forward = interval<double>(q - e, q + e);
+    // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above its
+    // enclosure's width wherever beams serve (beams_serve): one product per end.
+    s0 = rounding::outward::down(t0 * forward.lower());
+    s1 = rounding::outward::up(t1 * forward.upper());
+  }
+
   bool active() const noexcept { return t0 <= t1; }
   /// What is left of the ray for its own search once the tile pass is done:
   /// [from, to], looked at first up to first_end (the surface the tile could
@@ -238,6 +259,107 @@ struct tile_cost {
 struct tile_tapes {
   std::vector<std::vector<tile_piece>> stacks; ///< per level: the pieces ahead, front last
   std::vector<std::vector<tape>> shrunk;       ///< per level: its splits' tapes, by depth
+};
+
+/// The form of the last chunk a tile could not exclude, in B, and what its
+/// symbols stand for: s = sc + sr e_s, u = uc + ur e_u, v = vc + vr e_v.
+template <class B>
+struct chunk_form {
+  using symbol = decltype(input_symbol<B>(0));
+  B f{};
+  std::array<symbol, 3> symbols{}; ///< e_s, e_u, e_v
+  double s0 = 0, s1 = 0, sc = 0, sr = 0, uc = 0, ur = 0, vc = 0, vr = 0;
+  bool valid = false;
+};
+
+/// A pixel's own part of the last chunk its tile could not exclude (AA).
+/// With e_u and e_v fixed at its ray, |f0 + fs e_s + fu e_u + fv e_v| <= R
+/// (the other symbols' radius) bounds e_s for that ray alone, as the
+/// paper's parallelogram does for one ray. In depth s = sc + sr e_s that
+/// band is
+///   s = A - Du (u - uc) - Dv (v - vc) +- W,
+/// with K = sr / fs, A = sc - K f0, Du = K fu / ur, Dv = K fv / vr and
+/// W = |K| R: a constant, a term per column and a term per row. The tile
+/// encloses those once (prepare, in interval arithmetic); each pixel then
+/// adds three bounds per side, rounded outward, where a per-pixel
+/// parallelogram took two dozen roundings and six divisions (a tenth of a
+/// Sphere frame). Its front moves to where the band starts, its reach to
+/// where it ends (past the chunk if the band misses it).
+template <class B>
+class pixel_band {
+public:
+  /// The band of chunk c over the pixels of t, whose columns' and rows'
+  /// centres are u[i] and v[j]; false where c's form does not depend on
+  /// depth (fs = 0) or K overflows: then no pixel is narrowed.
+  bool prepare(const chunk_form<B>& c, const pixel_tile& t, const double* u, const double* v) {
+    using safe = interval<double>;
+    const double fs = c.f.coefficient(c.symbols[0]), fu = c.f.coefficient(c.symbols[1]),
+                 fv = c.f.coefficient(c.symbols[2]);
+    if (!(fs != 0 && std::abs(fs) < inf && std::abs(fu) < inf && std::abs(fv) < inf)) return false;
+    const safe k = safe(c.sr) / safe(fs);
+    if (!k.is_bounded()) return false;
+    const safe a = safe(c.sc) - k * safe(c.f.center()), w = abs(k) * safe(rest_radius(c));
+    const safe lo = a - w, hi = a + w;
+    if (!lo.is_bounded() || !hi.is_bounded()) return false;
+    s0_ = c.s0;
+    s1_ = c.s1;
+    lo_ = lo.lower();
+    hi_ = hi.upper();
+    // One axis: -K f_axis / radius (x - centre) for each pixel's x; 0 for a
+    // single column or row (radius 0: every x is the centre).
+    const auto axis = [&k](double f, double centre, double radius, const double* x, int from,
+                           int to, std::vector<double>& out_lo, std::vector<double>& out_hi) {
+      out_lo.assign(std::size_t(to - from), 0.0);
+      out_hi.assign(std::size_t(to - from), 0.0);
+      if (radius == 0 || f == 0) return true;
+      const safe d = -(k * safe(f) / safe(radius));
+      for (int n = from; n < to; ++n) {
+        const safe term = d * (safe(x[n]) - safe(centre));
+        if (!term.is_bounded()) return false;
+        out_lo[std::size_t(n - from)] = term.lower();
+        out_hi[std::size_t(n - from)] = term.upper();
+      }
+      return true;
+    };
+    return axis(fu, c.uc, c.ur, u, t.i0, t.i1, column_lo_, column_hi_) &&
+           axis(fv, c.vc, c.vr, v, t.j0, t.j1, row_lo_, row_hi_);
+  }
+
+  /// Pixel (i, j) of tile t, the band's: its front and reach from the band.
+  void narrow(beam_ray& r, const pixel_tile& t, int i, int j) const {
+    using out = rounding::outward;
+    const std::size_t column = std::size_t(i - t.i0), row = std::size_t(j - t.j0);
+    const double band_lo = out::down(out::down(lo_ + column_lo_[column]) + row_lo_[row]);
+    const double band_hi = out::up(out::up(hi_ + column_hi_[column]) + row_hi_[row]);
+    double lo = std::max(s0_, band_lo), hi = std::min(s1_, band_hi);
+    if (!(lo <= hi)) lo = hi = s1_; // no root of this ray in the chunk: past it
+    if (hi < r.front) return;       // what is left of the chunk is proven empty already
+    r.front = std::max(r.front, lo);
+    r.reach = std::max(r.front, hi);
+  }
+
+private:
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  /// Sum |x_i| + d over the symbols other than the chunk's three, rounded up.
+  static double rest_radius(const chunk_form<B>& c) {
+    double r = c.f.error();
+    std::size_t n = 0;
+    if constexpr (affine_number<B>) {
+      for (std::size_t k = 0; k < c.f.size(); ++k, ++n) {
+        const auto [s, x] = c.f.term(k);
+        if (s != c.symbols[0] && s != c.symbols[1] && s != c.symbols[2]) r += std::abs(x);
+      }
+    } else if constexpr (reduced_affine_number<B>) {
+      for (std::size_t k = 3; k < B::symbols; ++k, ++n)
+        r += std::abs(c.f.coefficient(k));
+    }
+    return rounding::outward::up(r * (1 + double(n + 2) * std::numeric_limits<double>::epsilon()));
+  }
+
+  double s0_ = 0, s1_ = 0;                                      ///< the chunk's depths
+  double lo_ = 0, hi_ = 0;                                      ///< A -+ W, enclosed
+  std::vector<double> column_lo_, column_hi_, row_lo_, row_hi_; ///< -Du (u - uc), -Dv (v - vc)
 };
 
 /// The tile pass of one top-level tile: B is the number type of the chunk
@@ -318,24 +440,16 @@ public:
 private:
   enum class chunk { empty, maybe };
 
-  /// The affine form of the last chunk a tile could not exclude, and what
-  /// its symbols stand for: s = sc + sr e_s, u = uc + ur e_u, v = vc + vr e_v.
-  using symbol = decltype(input_symbol<B>(0));
-  struct chunk_form {
-    B f{};
-    std::array<symbol, 3> symbols{}; ///< e_s, e_u, e_v
-    double s0 = 0, s1 = 0, sc = 0, sr = 0, uc = 0, ur = 0, vc = 0, vr = 0;
-    bool valid = false;
-  };
+  using symbol = typename chunk_form<B>::symbol;
   /// What every chunk of one tile shares: the directions of its rays,
   /// D = F + u R + v U over the tile's u and v (plus the slack of the
   /// pixels' rounded directions), in B, and for AA the symbols of s, u, v.
   /// Parallel rays: D = F (plus its slack), and their origins' offsets from
   /// E, u R + v U (plus theirs).
-  struct tile_rays {
+  struct tile_directions {
     B d[3], offset[3];
     interval<double> u, v;
-    double slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
+    double slack = 0, origin_slack = 0, uc = 0, ur = 0, vc = 0, vr = 0;
     symbol es{}, eu{}, ev{};
   };
 
@@ -387,7 +501,7 @@ private:
 
   /// Each pixel of t: its share of the tile's cost (among its `active`
   /// pixels), front, reach and level, and with `narrow`, its own part of
-  /// the last chunk (narrow_pixel).
+  /// the last chunk (pixel_band).
   void hand_over(const pixel_tile& t, const tile_cost& cost, int active, double front, double reach,
                  int level, bool narrow) {
     const double share = double(cost.evaluations) / active,
@@ -395,12 +509,12 @@ private:
     for (int j = t.j0; j < t.j1; ++j)
       for (int i = t.i0; i < t.i1; ++i) {
         beam_ray& r = ray(i, j);
-        r.shared += share;
+        r.shared_cost += share;
         r.shared_instructions += instructions;
         r.front = front;
         r.reach = reach;
-        r.level = std::uint8_t(level);
-        if (narrow && r.active()) narrow_pixel(r, t, i, j);
+        r.tile_level = std::uint8_t(level);
+        if (narrow && r.active()) band_.narrow(r, t, i, j);
       }
   }
 
@@ -425,15 +539,12 @@ private:
     const tile_cost before = cost_so_far();
     double reach = s_b;
     last_.valid = false;
-    const tile_rays rays = rays_of(t);
+    const tile_directions rays = directions_of(t);
     const double s = advance(t, rays, std::max(front, s_a), s_b, reach, step);
     const bool done = s >= s_b, leaf_tile = smallest(t);
     bool narrow_pixels = false;
     if constexpr (!interval_number<B>)
-      if (leaf_tile && !done && last_.valid) {
-        prepare_band(t);
-        narrow_pixels = band_.valid;
-      }
+      if (leaf_tile && !done && last_.valid) narrow_pixels = band_.prepare(last_, t, u_, v_);
     hand_over(t, since(before, cost_so_far()), active, s, reach, level, narrow_pixels);
     if (done || leaf_tile) {
       // The pixels search from their fronts: up to their reaches first (the
@@ -468,7 +579,7 @@ private:
       p.hi = std::min(p.hi, s_b);
     }
     const tile_cost before = cost_so_far();
-    const tile_rays rays = rays_of(t);
+    const tile_directions rays = directions_of(t);
     const bool leaf_tile = smallest(t);
     std::size_t spent = 0; // of the budget
     last_.valid = false;
@@ -493,10 +604,7 @@ private:
     }
     bool narrow_pixels = false;
     if constexpr (!interval_number<B>)
-      if (front && last_.valid) {
-        prepare_band(t);
-        narrow_pixels = band_.valid;
-      }
+      if (front && last_.valid) narrow_pixels = band_.prepare(last_, t, u_, v_);
     // Without a stalled piece (the budget spent, or all proven empty) the
     // pixels start on the stack's first piece, as it is.
     if (!front && !stack.empty()) {
@@ -528,8 +636,8 @@ private:
   /// is empty or `spent` reaches the budget. Its tape lives in this level's
   /// tapes by depth: the pieces pending at one depth share one, and every
   /// deeper one is done before that depth's is written again.
-  std::optional<tile_piece> cut_to_stall(const pixel_tile& t, const tile_rays& rays, int level,
-                                         double s_b, std::size_t& spent) {
+  std::optional<tile_piece> cut_to_stall(const pixel_tile& t, const tile_directions& rays,
+                                         int level, double s_b, std::size_t& spent) {
     std::vector<tile_piece>& stack = tapes_->stacks[std::size_t(level - 1)];
     std::vector<tape>& shrunk = tapes_->shrunk[std::size_t(level - 1)];
     const double width = across(t);
@@ -543,7 +651,7 @@ private:
         h_.pieces->instructions += p.h.code->operations();
         return (*p.h.code)(x, y, z, record);
       };
-      if (test(rays, lo, hi, eval) == chunk::empty) continue;
+      if (exclude_or_narrow(rays, lo, hi, eval) == chunk::empty) continue;
       const int depth = p.owner == level ? p.depth + 1 : 0;
       if (record.decided > 0) {
         tape& into = shrunk[std::size_t(depth)];
@@ -567,8 +675,8 @@ private:
   /// the end of the last chunk that was not excluded, `step` the step it
   /// stalled at (in: the parent's, where a quarter starts: about twice its
   /// own stall step, so that it neither wastes halvings nor overshoots).
-  double advance(const pixel_tile& t, const tile_rays& rays, double s, double s_end, double& reach,
-                 double& step) {
+  double advance(const pixel_tile& t, const tile_directions& rays, double s, double s_end,
+                 double& reach, double& step) {
     const double width = across(t);
     if (step < 0) step = std::max(4 * stall_step(width, s, s_end), (s_end - s) / 4);
     step = std::max(step, 2 * stall_step(width, s, s_end));
@@ -577,7 +685,7 @@ private:
       double lo = s, narrowed_hi = std::min(s + step, s_end);
       const double hi = narrowed_hi;
       ++evaluations_;
-      if (test(rays, lo, narrowed_hi, h_) == chunk::empty) {
+      if (exclude_or_narrow(rays, lo, narrowed_hi, h_) == chunk::empty) {
         s = hi;
         step *= 2;
         continue;
@@ -591,97 +699,11 @@ private:
     return std::min(s, s_end);
   }
 
-  /// A pixel's own part of the last chunk its tile could not exclude. With
-  /// e_u and e_v fixed at its ray, |f0 + fs e_s + fu e_u + fv e_v| <= R (the
-  /// other symbols' radius) bounds e_s for that ray alone, as the paper's
-  /// parallelogram does for one ray. In depth s = sc + sr e_s that band is
-  ///   s = A - Du (u - uc) - Dv (v - vc) +- W,
-  /// with K = sr / fs, A = sc - K f0, Du = K fu / ur, Dv = K fv / vr and
-  /// W = |K| R: a constant, a term per column and a term per row. The tile
-  /// encloses those once (pixel_band, in interval arithmetic); each pixel
-  /// then adds three bounds per side, rounded outward, where a per-pixel
-  /// parallelogram took two dozen roundings and six divisions (a tenth of a
-  /// Sphere frame). Its front moves to where the band starts, its reach to
-  /// where it ends (past the chunk if the band misses it).
-  struct pixel_band {
-    double s0 = 0, s1 = 0;                                    ///< the chunk's depths
-    double lo = 0, hi = 0;                                    ///< A -+ W, enclosed
-    std::vector<double> column_lo, column_hi, row_lo, row_hi; ///< -Du (u - uc), -Dv (v - vc)
-    bool valid = false;
-  };
-
-  /// The band of the last chunk over the pixels of t; invalid where the
-  /// chunk's form does not depend on depth (fs = 0) or K overflows.
-  void prepare_band(const pixel_tile& t) {
+  /// The directions of the rays of tile t (and of parallel rays, their
+  /// origins' offsets), in B.
+  tile_directions directions_of(const pixel_tile& t) const {
     using safe = interval<double>;
-    const chunk_form& c = last_;
-    pixel_band& b = band_;
-    b.valid = false;
-    const double fs = c.f.coefficient(c.symbols[0]), fu = c.f.coefficient(c.symbols[1]),
-                 fv = c.f.coefficient(c.symbols[2]);
-    if (!(fs != 0 && std::abs(fs) < inf && std::abs(fu) < inf && std::abs(fv) < inf)) return;
-    const safe k = safe(c.sr) / safe(fs);
-    if (!k.is_bounded()) return;
-    const safe a = safe(c.sc) - k * safe(c.f.center()), w = abs(k) * safe(rest_radius(c));
-    const safe lo = a - w, hi = a + w;
-    if (!lo.is_bounded() || !hi.is_bounded()) return;
-    b.s0 = c.s0;
-    b.s1 = c.s1;
-    b.lo = lo.lower();
-    b.hi = hi.upper();
-    // One axis: -K f_axis / radius (x - centre) for each pixel's x; 0 for a
-    // single column or row (radius 0: every x is the centre).
-    const auto axis = [&k](double f, double centre, double radius, const double* x, int from,
-                           int to, std::vector<double>& out_lo, std::vector<double>& out_hi) {
-      out_lo.assign(std::size_t(to - from), 0.0);
-      out_hi.assign(std::size_t(to - from), 0.0);
-      if (radius == 0 || f == 0) return true;
-      const safe d = -(k * safe(f) / safe(radius));
-      for (int n = from; n < to; ++n) {
-        const safe term = d * (safe(x[n]) - safe(centre));
-        if (!term.is_bounded()) return false;
-        out_lo[std::size_t(n - from)] = term.lower();
-        out_hi[std::size_t(n - from)] = term.upper();
-      }
-      return true;
-    };
-    b.valid = axis(fu, c.uc, c.ur, u_, t.i0, t.i1, b.column_lo, b.column_hi) &&
-              axis(fv, c.vc, c.vr, v_, t.j0, t.j1, b.row_lo, b.row_hi);
-  }
-
-  /// Pixel (i, j) of tile t: its front and reach from the band.
-  void narrow_pixel(beam_ray& r, const pixel_tile& t, int i, int j) const {
-    using out = rounding::outward;
-    const pixel_band& b = band_;
-    const std::size_t column = std::size_t(i - t.i0), row = std::size_t(j - t.j0);
-    const double band_lo = out::down(out::down(b.lo + b.column_lo[column]) + b.row_lo[row]);
-    const double band_hi = out::up(out::up(b.hi + b.column_hi[column]) + b.row_hi[row]);
-    double lo = std::max(b.s0, band_lo), hi = std::min(b.s1, band_hi);
-    if (!(lo <= hi)) lo = hi = b.s1; // no root of this ray in the chunk: past it
-    if (hi < r.front) return;        // what is left of the chunk is proven empty already
-    r.front = std::max(r.front, lo);
-    r.reach = std::max(r.front, hi);
-  }
-
-  /// Sum |x_i| + d over the symbols other than the chunk's three, rounded up.
-  static double rest_radius(const chunk_form& c) {
-    double r = c.f.error();
-    std::size_t n = 0;
-    if constexpr (affine_number<B>) {
-      for (std::size_t k = 0; k < c.f.size(); ++k, ++n) {
-        const auto [s, x] = c.f.term(k);
-        if (s != c.symbols[0] && s != c.symbols[1] && s != c.symbols[2]) r += std::abs(x);
-      }
-    } else if constexpr (reduced_affine_number<B>) {
-      for (std::size_t k = 3; k < B::symbols; ++k, ++n)
-        r += std::abs(c.f.coefficient(k));
-    }
-    return rounding::outward::up(r * (1 + double(n + 2) * std::numeric_limits<double>::epsilon()));
-  }
-
-  tile_rays rays_of(const pixel_tile& t) const {
-    using safe = interval<double>;
-    tile_rays r;
+    tile_directions r;
     r.u = safe(u_[t.i0], u_[t.i1 - 1]);
     r.v = safe(v_[t.j1 - 1], v_[t.j0]);
     // The pixels' unit directions, divided by their forward parts, lie this
@@ -689,108 +711,115 @@ private:
     const double max_u = std::max(-r.u.lower(), r.u.upper()),
                  max_v = std::max(-r.v.lower(), r.v.upper());
     r.slack = parallel_ ? parallel_slack_.direction() : slack_(max_u, max_v);
-    const double origin_slack = parallel_ ? parallel_slack_.origin(max_u, max_v) : 0.0;
+    r.origin_slack = parallel_ ? parallel_slack_.origin(max_u, max_v) : 0.0;
     if constexpr (interval_number<B>) {
-      const B bu(r.u.lower(), r.u.upper()), bv(r.v.lower(), r.v.upper()), margin(-r.slack, r.slack);
-      for (int a = 0; a < 3; ++a) {
-        if (parallel_) {
-          r.d[a] = f_[a] + margin;
-          r.offset[a] = bu * r_[a] + bv * up_[a] + B(-origin_slack, origin_slack);
-        } else {
-          r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + margin;
-        }
-      }
+      enclose(
+          B(r.u.lower(), r.u.upper()), B(r.v.lower(), r.v.upper()), r,
+          [](double w) { return B(-w, w); }, r.d, r.offset);
     } else {
       using I = typename B::interval_type;
       r.es = input_symbol<B>(0), r.eu = input_symbol<B>(1), r.ev = input_symbol<B>(2);
       std::tie(r.uc, r.ur) = center_radius(r.u.lower(), r.u.upper());
       std::tie(r.vc, r.vr) = center_radius(r.v.lower(), r.v.upper());
-      const B bu(r.uc, r.ur, r.eu), bv(r.vc, r.vr, r.ev);
-      // GCC cannot see that a one-symbol form's loops read its one term only
-      // (-Wmaybe-uninitialized on the unset ones); the terms are left unset
-      // on purpose, since zeroing N of them per form would cost every op.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-      for (int a = 0; a < 3; ++a) {
-        if (parallel_) {
-          r.d[a] = f_[a] + B(I(-r.slack, r.slack));
-          r.offset[a] = bu * r_[a] + bv * up_[a] + B(I(-origin_slack, origin_slack));
-        } else {
-          r.d[a] = f_[a] + bu * r_[a] + bv * up_[a] + B(I(-r.slack, r.slack));
-        }
-      }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+      enclose(
+          B(r.uc, r.ur, r.eu), B(r.vc, r.vr, r.ev), r, [](double w) { return B(I(-w, w)); }, r.d,
+          r.offset);
     }
     return r;
   }
 
-  /// The points of the chunk of tile rays r over depths [s0, s1], in B; in
-  /// IA cut to the box the rays search (nullopt if that leaves none).
-  std::optional<std::array<B, 3>> chunk_point(const tile_rays& r, double s0, double s1) const {
-    std::array<B, 3> p;
-    if constexpr (interval_number<B>) {
-      const B bs(s0, s1);
-      for (int a = 0; a < 3; ++a) {
-        p[a] = parallel_ ? eye_[a] + r.offset[a] + bs * r.d[a] : eye_[a] + bs * r.d[a];
-        // The rays search inside the box only: the chunk outside it is not theirs.
-        if (clip_) p[a] = intersect(p[a], B(clip_->lo[a], clip_->hi[a]));
-        if (p[a].is_empty()) return std::nullopt;
+  /// The one formula of a tile's ray directions D (and of parallel rays'
+  /// origin offsets), in N: B for the chunks, or IA for its second say. bu
+  /// and bv are the tile's u and v in N, margin(w) is [-w, w] in N: a new
+  /// one per axis and use (in AA, a symbol of its own), r the slacks.
+  template <class N, class Margin>
+  void enclose(const N& bu, const N& bv, const tile_directions& r, const Margin& margin, N (&d)[3],
+               N (&offset)[3]) const {
+    // GCC cannot see that a one-symbol form's loops read its one term only
+    // (-Wmaybe-uninitialized on the unset ones); the terms are left unset
+    // on purpose, since zeroing N of them per form would cost every op.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+    for (int a = 0; a < 3; ++a) {
+      if (parallel_) {
+        d[a] = f_[a] + margin(r.slack);
+        offset[a] = bu * r_[a] + bv * up_[a] + margin(r.origin_slack);
+      } else {
+        d[a] = f_[a] + bu * r_[a] + bv * up_[a] + margin(r.slack);
       }
-    } else {
-      const auto [sc, sr] = center_radius(s0, s1);
-      const B bs(sc, sr, r.es);
-      for (int a = 0; a < 3; ++a)
-        p[a] = parallel_ ? eye_[a] + r.offset[a] + bs * r.d[a] : eye_[a] + bs * r.d[a];
     }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+  }
+
+  /// The points of a chunk, E + s D (parallel rays: E + offset + s D), in N.
+  template <class N>
+  std::array<N, 3> points(const N (&d)[3], const N (&offset)[3], const N& s) const {
+    std::array<N, 3> p;
+    for (int a = 0; a < 3; ++a)
+      p[a] = parallel_ ? eye_[a] + offset[a] + s * d[a] : eye_[a] + s * d[a];
     return p;
   }
 
-  /// Whether the chunk of tile rays r over depths [s0, s1] is proven empty
-  /// by eval (h, or a tape recording what it decides there); with AA
-  /// narrowing, [s0, s1] shrinks to the parallelogram's depths.
+  /// Whether the chunk of the tile's rays r over depths [s0, s1] is proven
+  /// empty by eval (h, or a tape recording what it decides there); if not,
+  /// with AA narrowing, [s0, s1] narrows to the parallelogram's depths.
   template <class Eval>
-  chunk test(const tile_rays& r, double& s0, double& s1, const Eval& eval) {
-    const auto p = chunk_point(r, s0, s1);
-    if (!p) return chunk::empty;
-    if constexpr (interval_number<B>) {
-      return contains(eval((*p)[0], (*p)[1], (*p)[2]), 0.0) ? chunk::maybe : chunk::empty;
-    } else {
-      using I = typename B::interval_type;
-      const auto [sc, sr] = center_radius(s0, s1);
-      const B f = eval((*p)[0], (*p)[1], (*p)[2]);
-      const I range = to_interval(f);
-      last_.valid = false;
-      if (!contains(range, 0.0)) return chunk::empty;
-      if (!range.is_bounded()) {
-        // AA turns an overflow anywhere into "entire": IA gets a second say.
-        using P = interval<double, typename B::rounding_type>;
-        P q[3];
-        const P pu(r.u.lower(), r.u.upper()), pv(r.v.lower(), r.v.upper()), ps(s0, s1),
-            margin(-r.slack, r.slack);
-        const double origin_slack = parallel_
-                                        ? parallel_slack_.origin(std::max(-pu.lower(), pu.upper()),
-                                                                 std::max(-pv.lower(), pv.upper()))
-                                        : 0.0;
-        for (int a = 0; a < 3; ++a)
-          q[a] = parallel_ ? eye_[a] + pu * r_[a] + pv * up_[a] + P(-origin_slack, origin_slack) +
-                                 ps * (f_[a] + margin)
-                           : eye_[a] + ps * (f_[a] + pu * r_[a] + pv * up_[a] + margin);
-        return contains(eval(q[0], q[1], q[2]), 0.0) ? chunk::maybe : chunk::empty;
-      }
-      if (narrowing_) {
-        double lo = s0, hi = s1;
-        if (!narrow(f, r.es, lo, hi)) return chunk::empty;
-        // The whole chunk's form, for the pixels' own narrowing.
-        last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true};
-        s0 = lo;
-        s1 = hi;
-      }
-      return chunk::maybe;
+  chunk exclude_or_narrow(const tile_directions& r, double& s0, double& s1, const Eval& eval) {
+    if constexpr (interval_number<B>)
+      return exclude_in_ia(r, s0, s1, eval);
+    else
+      return exclude_or_narrow_in_aa(r, s0, s1, eval);
+  }
+
+  /// IA: one inclusion over the chunk's hull, cut to the box the rays
+  /// search (the chunk outside it is not theirs).
+  template <class Eval>
+  chunk exclude_in_ia(const tile_directions& r, double s0, double s1, const Eval& eval) const {
+    std::array<B, 3> p = points(r.d, r.offset, B(s0, s1));
+    for (int a = 0; a < 3; ++a) {
+      if (clip_) p[a] = intersect(p[a], B(clip_->lo[a], clip_->hi[a]));
+      if (p[a].is_empty()) return chunk::empty;
     }
+    return contains(eval(p[0], p[1], p[2]), 0.0) ? chunk::maybe : chunk::empty;
+  }
+
+  /// AA: one form over the chunk, in e_s, e_u and e_v; with narrowing, the
+  /// paper's parallelogram in e_s narrows [s0, s1], and the form is kept
+  /// (last_) for the pixels' own narrowing (pixel_band).
+  template <class Eval>
+  chunk exclude_or_narrow_in_aa(const tile_directions& r, double& s0, double& s1,
+                                const Eval& eval) {
+    const auto [sc, sr] = center_radius(s0, s1);
+    const std::array<B, 3> p = points(r.d, r.offset, B(sc, sr, r.es));
+    const B f = eval(p[0], p[1], p[2]);
+    const auto range = to_interval(f);
+    last_.valid = false;
+    if (!contains(range, 0.0)) return chunk::empty;
+    if (!range.is_bounded()) {
+      using P = interval<double, typename B::rounding_type>;
+      const auto ia = [&] {
+        P d[3], offset[3];
+        enclose(
+            P(r.u.lower(), r.u.upper()), P(r.v.lower(), r.v.upper()), r,
+            [](double w) { return P(-w, w); }, d, offset);
+        const std::array<P, 3> q = points(d, offset, P(s0, s1));
+        return eval(q[0], q[1], q[2]);
+      };
+      return second_say_excludes(ia) ? chunk::empty : chunk::maybe;
+    }
+    if (narrowing_) {
+      double lo = s0, hi = s1;
+      if (!narrow(f, r.es, lo, hi)) return chunk::empty;
+      // The whole chunk's form, for the pixels' own narrowing.
+      last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true};
+      s0 = lo;
+      s1 = hi;
+    }
+    return chunk::maybe;
   }
 
   const H& h_;
@@ -807,8 +836,8 @@ private:
   pixel_tile top_{};
   std::span<beam_ray> rays_;
   std::size_t evaluations_ = 0;
-  chunk_form last_;
-  pixel_band band_;
+  chunk_form<B> last_;
+  pixel_band<B> band_;
 };
 
 } // namespace rangecast::detail
