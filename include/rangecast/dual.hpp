@@ -218,6 +218,8 @@ public:
   /// @name Measures and comparisons: of the value
   ///@{
 
+  // Each the value's own, one line a function: alike on purpose (one
+  // function per name of the shared API, as interval has).
   /// The value's: the partials take no part.
   friend constexpr auto to_interval(const dual& x) requires(!std::floating_point<X>) {
     return to_interval(x.v_);

@@ -689,6 +689,9 @@ private:
 
   // ---- the grammar ----
 
+  // Each rule a step function of stages, resuming where the rule it called
+  // returns (an explicit stack: a long sum nests deep): alike on purpose.
+
   /// The rules of the grammar, as frames on the parser's stack.
   enum class rule : std::uint8_t { sum, product, unary, power, primary };
   /// A rule under way: `stage` says where it resumes when the rule it

@@ -354,6 +354,8 @@ public:
   /// @name Comparisons
   ///@{
 
+  // Twelve relations of one shape, each a comparison of ends: spelled out,
+  // since each is a different comparison.
   /// The relation: "certainly" for every pair of values, "possibly" for at
   /// least one. There is deliberately no operator< that hides which.
   friend constexpr bool certainly_lt(const interval& x, const interval& y) noexcept {

@@ -124,6 +124,8 @@ public:
       return map(a, [n](const X& x) { return pow(x, n); });
     }
   }
+  // The functions lane by lane, one hidden friend per name of the shared
+  // API: alike on purpose, as each number type's are.
   friend packet sqrt(const packet& a) {
     return map(a, [](const X& x) { return sqrt(x); });
   }

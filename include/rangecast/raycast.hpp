@@ -69,6 +69,8 @@ enum class ray_domain {
   far_plane, ///< the paper's [0, T], T the distance to the farthest box corner
 };
 
+// The enumerations' names: a switch each (roots.hpp's too), so that
+// -Wswitch flags an enumerator without a name; alike on purpose.
 /// The arithmetic's name, as the command lines spell it.
 inline const char* to_string(arithmetic a) noexcept {
   switch (a) {

@@ -142,6 +142,8 @@ public:
   /// @name Functions: nodes of the tape
   ///@{
 
+  // One hidden friend per function of the shared API, each recording its
+  // own tape_op: alike on purpose, as each number type's are.
   /// The function's node on the tape being recorded, or a constant for a
   /// constant operand.
   friend recorded sqr(const recorded& a) {

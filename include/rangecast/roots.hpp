@@ -56,6 +56,8 @@ enum class root_status {
               ///< (also when it cut a refinement short: t is then that bracket's midpoint)
 };
 
+// The enumerations' names: a switch each (raycast.hpp's too), so that
+// -Wswitch flags an enumerator without a name; alike on purpose.
 /// The status's name, for output.
 inline const char* to_string(root_status s) noexcept {
   switch (s) {
@@ -197,6 +199,8 @@ template <std::floating_point T = double>
 using default_number = reduced_affine<T>;
 
 namespace detail {
+// One level of value_type, not innermost_scalar's (scalar.hpp): X is a
+// number type here, and any other X must fall back to double.
 template <class X>
 struct value_type_or {
   using type = double;
@@ -232,6 +236,12 @@ concept root_function =
 
 #include "detail/root_search.hpp"
 
+// The sentences first_root and all_roots refuse a wrong X or f with.
+#define RANGECAST_ROOT_NUMBER "X must be an interval<T, R> or an affine<T, N, R, A>"
+#define RANGECAST_ROOT_FUNCTION_SHAPE                                                              \
+  "f must be callable as f(t) with one argument, on X, dual<X>, interval<T> and T alike (a "       \
+  "generic lambda [](auto t) { ... }), returning an X for an X"
+
 namespace rangecast {
 
 /// The smallest root of f in [a, b], searched with inclusions of type X:
@@ -246,12 +256,9 @@ template <class X, class F>
 first_root_result<detail::value_type_or_double<X>>
 first_root(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_double<X> b,
            const root_options& options = {}) {
-  static_assert(inclusion_number<X>,
-                "rangecast::first_root<X>: X must be an interval<T, R> or an affine<T, N, R, A>");
+  static_assert(inclusion_number<X>, "rangecast::first_root<X>: " RANGECAST_ROOT_NUMBER);
   static_assert(!inclusion_number<X> || root_function<F, X>,
-                "rangecast::first_root<X>: f must be callable as f(t) with one argument, on X, "
-                "dual<X>, interval<T> and T alike (a generic lambda [](auto t) { ... }), "
-                "returning an X for an X");
+                "rangecast::first_root<X>: " RANGECAST_ROOT_FUNCTION_SHAPE);
   first_root_result<detail::value_type_or_double<X>> result;
   if constexpr (root_function<F, X>) {
     detail::root_search<X, std::remove_reference_t<F>> search(f, a, b, options);
@@ -273,12 +280,9 @@ template <class X, class F>
 all_roots_result<detail::value_type_or_double<X>>
 all_roots(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_double<X> b,
           const root_options& options = {}) {
-  static_assert(inclusion_number<X>,
-                "rangecast::all_roots<X>: X must be an interval<T, R> or an affine<T, N, R, A>");
+  static_assert(inclusion_number<X>, "rangecast::all_roots<X>: " RANGECAST_ROOT_NUMBER);
   static_assert(!inclusion_number<X> || root_function<F, X>,
-                "rangecast::all_roots<X>: f must be callable as f(t) with one argument, on X, "
-                "dual<X>, interval<T> and T alike (a generic lambda [](auto t) { ... }), "
-                "returning an X for an X");
+                "rangecast::all_roots<X>: " RANGECAST_ROOT_FUNCTION_SHAPE);
   all_roots_result<detail::value_type_or_double<X>> result;
   if constexpr (root_function<F, X>) {
     detail::root_search<X, std::remove_reference_t<F>> search(f, a, b, options);
@@ -311,3 +315,6 @@ all_roots_result<T> all_roots(F&& f, T a, T b, const root_options& options = {})
 }
 
 } // namespace rangecast
+
+#undef RANGECAST_ROOT_NUMBER
+#undef RANGECAST_ROOT_FUNCTION_SHAPE

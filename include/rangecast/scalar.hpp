@@ -123,6 +123,8 @@ constexpr T pow(T x, int n) noexcept {
   return n < 0 ? T(1) / result : result;
 }
 
+// One overload per function of the shared API, each <cmath>'s: alike on
+// purpose (a macro would hide their signatures from readers and Doxygen).
 template <std::floating_point T>
 T sqrt(T x) noexcept {
   return std::sqrt(x);

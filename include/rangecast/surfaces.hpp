@@ -43,6 +43,9 @@ inline scene framed(box bounds, glm::dvec3 eye, double fov_degrees,
   return s;
 }
 
+// Nine structs of one shape, a row of Table 1 each: the catalogue, alike on
+// purpose (each its own equation, written as the paper prints it).
+
 /// The unit sphere.
 struct sphere {
   /// @name Surface interface

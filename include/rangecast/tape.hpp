@@ -420,6 +420,7 @@ RANGECAST_INLINE void record_instruction(const tape_instruction& i, const X& a, 
 template <class X, class Slots>
 RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slots& s) {
   using S = tape_scalar_t<X>;
+  // One case per tape_op, each its own operation: alike on purpose.
   switch (i.op) {
   case tape_op::variable:
     break;
