@@ -398,7 +398,8 @@ public:
   }
 
   /// Runs the pass over the pixels of `top`, whose rays are `rays` (row-major
-  /// within top), setting each ray's front, reach, level and shared cost.
+  /// within top), setting each ray's front, reach, tile level and shared
+  /// cost. Levels count from 1, the top tile's; its quarters are level 2.
   /// Each tile that hands its pixels over calls, in this order:
   ///  - leaf.first(tile, h): each pixel searches from its front to its
   ///    reach with h (the surface, or its tape shrunk there); true while
@@ -530,7 +531,7 @@ private:
   /// The march: the tile's front from `front` on, then its four quarters'
   /// (or its pixels' fronts, once it is small or its rays are all done).
   /// `step` is the depth step the parent stalled at (negative for the top
-  /// tile).
+  /// tile), `level` t's (1 for the top tile).
   template <class Leaf>
   void descend(const pixel_tile& t, double front, double step, int level, Leaf& leaf) {
     double s_a, s_b;
