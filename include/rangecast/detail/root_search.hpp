@@ -572,13 +572,13 @@ public:
       p.tolerance = p.hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
 
       // 1. The range test: no zero in F means no root in the piece.
-      const std::optional<X> fx = range_test(p);
-      if (!fx) continue;
+      const X fx = range_of(p);
+      if (excluded(p, fx)) continue;
       // 2. Small enough, or not splittable: a candidate.
       const T m = std::midpoint(p.lo, p.hi);
       const bool small = p.hi - p.lo < p.tolerance;
       if (small || !(p.lo < m && m < p.hi)) {
-        if (auto r = candidate_of(p, *fx, m, small)) return r;
+        if (auto r = candidate_of(p, fx, m, small)) return r;
         continue;
       }
       // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
@@ -609,6 +609,7 @@ private:
     std::uint32_t level, child;
     bool shrunk = false;
     T tolerance = 0;
+    unsigned clips = 0;      ///< domain_clips before F on it
     bool continuous = false; ///< f has no pole and no domain edge on it
   };
 
@@ -622,20 +623,22 @@ private:
     return p.child;
   }
 
-  /// F on p; nullopt where it excludes 0 (IA's second say included), or
-  /// where narrowing leaves nothing of p. Sets p.continuous and narrows p.
-  RANGECAST_INLINE std::optional<X> range_test(piece& p) {
-    const unsigned clips = domain_clips;
-    const X fx = [&] {
-      if constexpr (piecewise) {
-        f_.select(p.level);
-        return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
-      } else {
-        return f_(variable(p.lo, p.hi, t_symbol_));
-      }
-    }();
+  /// F on p (step 1), counted.
+  RANGECAST_INLINE X range_of(piece& p) {
+    p.clips = domain_clips;
     ++stats_.f_evaluations;
-    if (!contains(to_interval(fx), T(0))) return std::nullopt;
+    if constexpr (piecewise) {
+      f_.select(p.level);
+      return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
+    } else {
+      return f_(variable(p.lo, p.hi, t_symbol_));
+    }
+  }
+
+  /// Whether F on p, fx, proves p empty (IA's second say included), or
+  /// narrowing leaves nothing of it. Else sets p.continuous and narrows p.
+  RANGECAST_INLINE bool excluded(piece& p, const X& fx) {
+    if (!contains(to_interval(fx), T(0))) return true;
     // Only where f is continuous can a sign change prove a root: a bounded
     // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
     // root), and no clipped operand means no edge of f's domain.
@@ -644,13 +647,13 @@ private:
       if (!bounded) {
         ++stats_.f_evaluations;
         if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded))
-          return std::nullopt;
+          return true;
       }
     }
-    p.continuous = bounded && domain_clips == clips;
+    p.continuous = bounded && domain_clips == p.clips;
     if constexpr (affine_form<X>)
-      if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) return std::nullopt;
-    return fx;
+      if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) return true;
+    return false;
   }
 
   /// Step 2: p is below the tolerance (`small`) or cannot be split at its
