@@ -572,8 +572,32 @@ public:
       p.tolerance = p.hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
 
       // 1. The range test: no zero in F means no root in the piece.
-      const X fx = range_of(p);
-      if (excluded(p, fx)) continue;
+      const unsigned clips = domain_clips;
+      const X fx = [&] {
+        if constexpr (piecewise) {
+          f_.select(p.level);
+          return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
+        } else {
+          return f_(variable(p.lo, p.hi, t_symbol_));
+        }
+      }();
+      ++stats_.f_evaluations;
+      const auto range = to_interval(fx);
+      if (!contains(range, T(0))) continue;
+      // Only where f is continuous can a sign change prove a root: a bounded
+      // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
+      // root), and no clipped operand means no edge of f's domain.
+      bool bounded = range.is_bounded();
+      if constexpr (affine_form<X>) {
+        if (!bounded) {
+          ++stats_.f_evaluations;
+          if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded)) continue;
+        }
+      }
+      p.continuous = bounded && domain_clips == clips;
+      if constexpr (affine_form<X>)
+        if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) continue;
+
       // 2. Small enough, or not splittable: a candidate.
       const T m = std::midpoint(p.lo, p.hi);
       const bool small = p.hi - p.lo < p.tolerance;
@@ -609,7 +633,6 @@ private:
     std::uint32_t level, child;
     bool shrunk = false;
     T tolerance = 0;
-    unsigned clips = 0;      ///< domain_clips before F on it
     bool continuous = false; ///< f has no pole and no domain edge on it
   };
 
@@ -621,39 +644,6 @@ private:
         p.child = f_.shrunk_level();
       }
     return p.child;
-  }
-
-  /// F on p (step 1), counted.
-  RANGECAST_INLINE X range_of(piece& p) {
-    p.clips = domain_clips;
-    ++stats_.f_evaluations;
-    if constexpr (piecewise) {
-      f_.select(p.level);
-      return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
-    } else {
-      return f_(variable(p.lo, p.hi, t_symbol_));
-    }
-  }
-
-  /// Whether F on p, fx, proves p empty (IA's second say included), or
-  /// narrowing leaves nothing of it. Else sets p.continuous and narrows p.
-  RANGECAST_INLINE bool excluded(piece& p, const X& fx) {
-    if (!contains(to_interval(fx), T(0))) return true;
-    // Only where f is continuous can a sign change prove a root: a bounded
-    // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
-    // root), and no clipped operand means no edge of f's domain.
-    bool bounded = to_interval(fx).is_bounded();
-    if constexpr (affine_form<X>) {
-      if (!bounded) {
-        ++stats_.f_evaluations;
-        if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded))
-          return true;
-      }
-    }
-    p.continuous = bounded && domain_clips == p.clips;
-    if constexpr (affine_form<X>)
-      if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) return true;
-    return false;
   }
 
   /// Step 2: p is below the tolerance (`small`) or cannot be split at its
