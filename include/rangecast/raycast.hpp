@@ -69,6 +69,8 @@ enum class ray_domain {
   far_plane, ///< the paper's [0, T], T the distance to the farthest box corner
 };
 
+// The enumerations' names: a switch each (roots.hpp's too), so that
+// -Wswitch flags an enumerator without a name; alike on purpose.
 /// The arithmetic's name, as the command lines spell it.
 inline const char* to_string(arithmetic a) noexcept {
   switch (a) {
@@ -132,6 +134,11 @@ decltype(auto) with_arithmetic(arithmetic a, rounding_mode r, F&& f) {
 /// defaults were chosen). render() refuses values outside: top in [1, 1024],
 /// smallest in [1, top], stall in (0, 1e6], budget in [1, 1e6].
 using beam_settings = detail::beam_settings;
+
+/// The largest width or height render() accepts, in pixels: the sides fit
+/// image_plane's int arithmetic; the memory a size needs is the caller's to
+/// judge (frame::bytes_per_pixel), allocation failures say it.
+inline constexpr int max_image_side = 1 << 20;
 
 /// A rectangle of a frame's pixels: columns [x0, x1), rows [y0, y1).
 struct pixel_rect {
@@ -252,8 +259,8 @@ struct frame {
   std::vector<float> instructions;
   std::vector<pixel_status> status;   ///< what each pixel's search found
   std::vector<std::uint8_t> singular; ///< 1 where the fallback normal was used
-  /// With beams: 1 + the level of the tile whose front the pixel's search
-  /// started from (1: the top tile, 2: a quarter of it, ...); 0 otherwise.
+  /// With beams: the level of the tile whose front the pixel's search
+  /// started from (1: the top tile, 2: a quarter of it, ...); 0 without.
   std::vector<std::uint8_t> beam_level;
   render_totals totals; ///< the sums over the pixels, and the time taken
 
@@ -458,11 +465,8 @@ first_root_result<double> cast_ray(const H& h, const glm::dvec3& origin, const g
 namespace detail {
 
 inline void check(const render_options& o) {
-  // Sides fit the image_plane's int arithmetic; the memory a size needs is
-  // the caller's to judge (frame::bytes_per_pixel), allocation failures say it.
-  constexpr int max_side = 1 << 20;
-  if (o.width <= 0 || o.height <= 0 || o.width > max_side || o.height > max_side)
-    throw std::invalid_argument("render: image size must be 1.." + std::to_string(max_side) +
+  if (o.width <= 0 || o.height <= 0 || o.width > max_image_side || o.height > max_image_side)
+    throw std::invalid_argument("render: image size must be 1.." + std::to_string(max_image_side) +
                                 " per side, got " + std::to_string(o.width) + "x" +
                                 std::to_string(o.height));
   if (!(o.tolerance > 0 && o.tolerance < 1))
@@ -843,32 +847,20 @@ void cast_rows(const H& h, frame_job& job, std::vector<root_stats>& stats, bool 
     job.out.totals.instructions += p.instructions;
 }
 
-/// The depths along F of ray r's search domain, and dir . F enclosed.
-inline void set_depths(const image_plane& plane, beam_ray& r) {
-  // dir . F to within a few rounding errors of its parts (Higham's gamma_3).
-  const glm::dvec3 p = r.dir * plane.forward;
-  const double q = p.x + p.y + p.z, e = 8 * std::numeric_limits<double>::epsilon() *
-                                        (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
-  r.forward = interval<double>(q - e, q + e);
-  // 0 <= t0 <= t1, and dir . F >= 1 / |F + u R + v U| > 0, far above
-  // its enclosure's width wherever beams serve (beams_serve): one
-  // product per end.
-  r.s0 = rounding::outward::down(r.t0 * r.forward.lower());
-  r.s1 = rounding::outward::up(r.t1 * r.forward.upper());
-}
-
 /// The rays of the pixels of tile t, for the tile pass: directions, search
 /// domains, and their depths along F; one ray at a time, the reference
-/// tile_rays_in_lanes must equal.
-inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
+/// beam_rays_in_lanes must equal.
+inline void beam_rays_of(const frame_job& job, const pixel_tile& t, const double* us,
                          const double* vs, std::vector<beam_ray>& rays) {
-  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  rays.clear(); // then row-major, as pixel_tile::index counts
   for (int j = t.j0; j < t.j1; ++j)
     for (int i = t.i0; i < t.i1; ++i) {
-      beam_ray& r = rays[t.index(i, j)];
-      r.dir = job.plane.direction(us[i], vs[j]);
-      if (ray_domain_of(job.s, job.o, job.far, job.plane.origin(i, j), r.dir, r.t0, r.t1))
-        set_depths(job.plane, r);
+      const glm::dvec3 dir = job.plane.direction(us[i], vs[j]);
+      double t0 = 0, t1 = -1;
+      if (ray_domain_of(job.s, job.o, job.far, job.plane.origin(i, j), dir, t0, t1))
+        rays.emplace_back(dir, t0, t1, job.plane.forward);
+      else
+        rays.emplace_back(dir);
     }
 }
 
@@ -878,10 +870,10 @@ inline void tile_rays_of(const frame_job& job, const pixel_tile& t, const double
 /// from one pixel to the next, so that the divisions and square roots of
 /// the row overlap (and -O3 makes the divisions SIMD), where one ray at a
 /// time waits for each in turn.
-inline void tile_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
+inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
                                const double* vs, std::vector<beam_ray>& rays) {
   constexpr int ray_lanes = 16;
-  rays.assign(std::size_t(t.width()) * std::size_t(t.height()), beam_ray{});
+  rays.clear(); // then row-major, as pixel_tile::index counts
   const image_plane& plane = job.plane;
   const bool in_box = job.o.domain == ray_domain::box;
   const box& b = job.s.bounds;
@@ -915,12 +907,11 @@ inline void tile_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
             exit[k] = last < exit[k] ? last : exit[k];
           }
       for (int k = 0; k < n; ++k) {
-        beam_ray& r = rays[t.index(i0 + k, j)];
-        r.dir = glm::dvec3(w[0][k], w[1][k], w[2][k]);
-        if (!(enter[k] <= exit[k])) continue;
-        r.t0 = enter[k];
-        r.t1 = exit[k];
-        set_depths(plane, r);
+        const glm::dvec3 dir(w[0][k], w[1][k], w[2][k]);
+        if (enter[k] <= exit[k])
+          rays.emplace_back(dir, enter[k], exit[k], plane.forward);
+        else
+          rays.emplace_back(dir);
       }
     }
 }
@@ -953,7 +944,7 @@ struct leaf_caster {
       for (int i = t.i0; i < t.i1; ++i) {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
-        searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared,
+        searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared_cost,
                               r.shared_instructions, counter, normals_in_packets);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
@@ -1038,9 +1029,9 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                              std::min(j0 + settings.top, o.height)};
         std::vector<beam_ray>& rays = buffers[worker];
         if (o.packets && !job.plane.ortho) // parallel rays: one direction, per-pixel origins
-          tile_rays_in_lanes(job, top, us.data(), vs.data(), rays);
+          beam_rays_in_lanes(job, top, us.data(), vs.data(), rays);
         else
-          tile_rays_of(job, top, us.data(), vs.data(), rays);
+          beam_rays_of(job, top, us.data(), vs.data(), rays);
         const H& surface = with_pieces(h, &pieces[worker]);
         beam_pass<B, H> pass(surface, job.s.view.eye, job.plane.forward, job.plane.right,
                              job.plane.up, job.plane.ortho, us.data(), vs.data(),
@@ -1056,7 +1047,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)
-            job.out.beam_level[job.index(i, j)] = cast_leaf.ray(i, j).level;
+            job.out.beam_level[job.index(i, j)] = cast_leaf.ray(i, j).tile_level;
       },
       o.progress, o.cancel);
   job.out.totals.cancelled = !complete;
@@ -1100,38 +1091,43 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
 
 } // namespace detail
 
-/// Renders h = 0 as seen in scene s with inclusions of type X: one ray
-/// caster compiled, for X alone; options.arith and options.rounding are not
-/// read (X says both). Or, with a rounding policy for X
-/// (render<rounding::outward>), the arithmetic options.arith names under
-/// that rounding: three ray casters. h must be an implicit_surface for X; a
-/// callable of another shape is refused with one readable error. h is
-/// called from options.threads threads concurrently (implicit_surface).
-/// Throws std::invalid_argument for a bad size, tolerance or scene.
+/// Renders h = 0 as seen in scene s with inclusions of number type X (an
+/// interval<double, R>, affine<double, N, R, A> or reduced_affine<double,
+/// K, R, A>): one ray caster compiled, for X alone; options.arith and
+/// options.rounding are not read (X says both). h must be an
+/// implicit_surface for X; a callable of another shape is refused with one
+/// readable error. h is called from options.threads threads concurrently
+/// (implicit_surface). Throws std::invalid_argument for a bad size,
+/// tolerance or scene.
 template <class X, class H>
+requires(!rounding_policy<X>) frame
+    render(const H& h, const scene& s, const render_options& o = {}) {
+  static_assert(
+      inclusion_number<X>,
+      "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
+      "or a rounding policy");
+  static_assert(!inclusion_number<X> || implicit_surface<H, X>,
+                "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
+  if constexpr (implicit_surface<H, X>)
+    return detail::render_frame<X>(h, s, o);
+  else
+    return {};
+}
+
+/// Renders h = 0 as seen in scene s with the arithmetic options.arith names
+/// under rounding policy R (render<rounding::outward>, number_type_t): the
+/// three ray casters of that rounding compiled, one chosen at run time;
+/// options.rounding is not read (R says it). Otherwise as render<X>.
+template <rounding_policy R, class H>
 frame render(const H& h, const scene& s, const render_options& o = {}) {
-  if constexpr (rounding_policy<X>) {
-    // One check for the three ray casters, so that a wrong h gives one error.
-    static_assert(implicit_surface<H, interval<double, X>>,
-                  "rangecast::render: " RANGECAST_SURFACE_SHAPE);
-    if constexpr (implicit_surface<H, interval<double, X>>)
-      return with_arithmetic<X>(
-          o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
-    else
-      return frame{};
-  } else {
-    static_assert(
-        inclusion_number<X>,
-        "rangecast::render<X>: X must be an interval<double, R>, an affine<double, N, R, A> "
-        "or a rounding policy");
-    static_assert(!inclusion_number<X> || implicit_surface<H, X>,
-                  "rangecast::render<X>: " RANGECAST_SURFACE_SHAPE);
-    if constexpr (implicit_surface<H, X>) {
-      return detail::render_frame<X>(h, s, o);
-    } else {
-      return {};
-    }
-  }
+  // One check for the three ray casters, so that a wrong h gives one error.
+  static_assert(implicit_surface<H, interval<double, R>>,
+                "rangecast::render: " RANGECAST_SURFACE_SHAPE);
+  if constexpr (implicit_surface<H, interval<double, R>>)
+    return with_arithmetic<R>(
+        o.arith, [&](auto number) { return render<typename decltype(number)::type>(h, s, o); });
+  else
+    return {};
 }
 
 /// Renders h = 0 as seen in scene s, with the arithmetic and rounding that
