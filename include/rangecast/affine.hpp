@@ -123,12 +123,12 @@ class affine : public detail::forms::common<affine<T, N, Rounding, Approx>, T, R
   static_assert(N >= 1 && N <= 4096, "capacity N must be in [1, 4096]");
 
 public:
-  using value_type = T;                       ///< the coefficients' type
-  using rounding_type = Rounding;             ///< how each computed coefficient is rounded
-  using approximation = Approx;               ///< how non-affine functions are linearized
+  using value_type = T;                        ///< the coefficients' type
+  using rounding_type = Rounding;              ///< how each computed coefficient is rounded
+  using approximation = Approx;                ///< how non-affine functions are linearized
   using interval_type = interval<T, Rounding>; ///< what to_interval returns
-  using symbol_type = noise_symbol;           ///< what names a term
-  static constexpr std::size_t capacity = N;  ///< the most terms a form tracks
+  using symbol_type = noise_symbol;            ///< what names a term
+  static constexpr std::size_t capacity = N;   ///< the most terms a form tracks
 
   /// The constant 0.
   constexpr affine() noexcept {

@@ -61,12 +61,12 @@ class reduced_affine
   static_assert(K >= 1 && K <= 8, "reduced_affine tracks 1 to 8 symbols");
 
 public:
-  using value_type = T;                       ///< the coefficients' type
-  using rounding_type = Rounding;             ///< how each computed coefficient is rounded
-  using approximation = Approx;               ///< how non-affine functions are linearized
+  using value_type = T;                        ///< the coefficients' type
+  using rounding_type = Rounding;              ///< how each computed coefficient is rounded
+  using approximation = Approx;                ///< how non-affine functions are linearized
   using interval_type = interval<T, Rounding>; ///< what to_interval returns
-  using symbol_type = std::size_t;            ///< symbols are positions 0 .. K - 1
-  static constexpr std::size_t symbols = K;   ///< the number of symbols, K
+  using symbol_type = std::size_t;             ///< symbols are positions 0 .. K - 1
+  static constexpr std::size_t symbols = K;    ///< the number of symbols, K
 
   /// The constant 0.
   constexpr reduced_affine() noexcept = default;
