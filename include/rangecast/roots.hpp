@@ -192,9 +192,9 @@ template <class X>
 concept inclusion_number = interval_number<X> || affine_form<X>;
 
 /// The number type first_root and all_roots use when none is named:
-/// reduced affine arithmetic, which needs as few evaluations as full AA on
-/// every Table 1 surface at a fraction of the cost (bench/tables, Table 3,
-/// and bench/arith).
+/// reduced affine arithmetic, which needs at most 14% more evaluations
+/// than full AA on the Table 1 surfaces, each at a fraction of the cost
+/// (bench/tables, Table 3, and bench/arith).
 template <std::floating_point T = double>
 using default_number = reduced_affine<T>;
 
