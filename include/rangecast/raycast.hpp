@@ -161,8 +161,9 @@ struct render_options {
   /// totals count the region's pixels; stats and beam_evaluations the work
   /// done, which includes the rest of those tiles. nullopt: the whole frame.
   std::optional<pixel_rect> region{};
-  /// render(h, s, o) only; render<X> uses X. Reduced AA: as few evaluations as
-  /// full AA on every Table 1 surface (bench/tables, Table 3), and faster.
+  /// render(h, s, o) only; render<X> uses X. Reduced AA: at most 14% more
+  /// evaluations than full AA on the Table 1 surfaces (bench/tables, Table
+  /// 3), and faster. For a tape, suited_arithmetic(tape) is often faster.
   arithmetic arith = arithmetic::raa;
   root_method method = root_method::pure; ///< how each ray's pieces are processed
   bool narrowing = true; ///< AA's parallelogram (the paper's "AA"; false gives "AA'")
