@@ -91,7 +91,7 @@ inline const char* to_string(arithmetic a) noexcept {
 /// AA's time on the gyroid, with the same evaluations per pixel) or at
 /// least 20 min and max (their kinks leave narrowing little to prove, and
 /// an undecided min is an abs linearized: on bench/models' models IA took
-/// 0.4 to 0.7 of reduced AA's time with 27 or more, reduced AA 0.45 to 0.8
+/// 0.4 to 0.75 of reduced AA's time with 27 or more, reduced AA 0.4 to 0.8
 /// of IA's with 14 or fewer, and the threshold lies between); reduced AA
 /// otherwise, the polynomials of Table 1 among them. A heuristic:
 /// bench/models times both arithmetics; time your own model both ways
