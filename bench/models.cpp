@@ -324,9 +324,10 @@ timing run_peer(const std::string& peer, const fs::path& file, const char* evalu
 struct row {
   const model* m;
   std::size_t ops = 0;
-  arithmetic arith = arithmetic::raa; ///< what -a auto picks for the model
+  arithmetic arith = arithmetic::raa;      ///< what -a auto picks for the model
+  arithmetic other_arith = arithmetic::ia; ///< the other of ia and raa
   timing ours;
-  timing other; ///< the other of ia and raa, rendered in the same rounds
+  timing other; ///< in other_arith, rendered in the same rounds
   double evals_per_px = 0, instructions_per_px = 0;
   std::optional<timing> jit, vm;
 
@@ -505,11 +506,20 @@ int run(int argc, char** argv) {
   std::vector<row> rows;
   std::string peer_header;
   for (const input& in : inputs) {
-    row r{in.m,         in.h.operations(), suited_arithmetic(in.h.as_tape()), {}, {}, 0, 0,
-          std::nullopt, std::nullopt};
+    const arithmetic suited = suited_arithmetic(in.h.as_tape());
+    row r{in.m,
+          in.h.operations(),
+          suited,
+          suited == arithmetic::ia ? arithmetic::raa : arithmetic::ia,
+          {},
+          {},
+          0,
+          0,
+          std::nullopt,
+          std::nullopt};
     render_options model_options = o, other_options = o;
     model_options.arith = r.arith;
-    other_options.arith = r.arith == arithmetic::ia ? arithmetic::raa : arithmetic::ia;
+    other_options.arith = r.other_arith;
     std::vector<double> ms, other_ms;
     frame f;
     for (int k = -warmup; k < reps; ++k) {
@@ -556,7 +566,7 @@ int run(int argc, char** argv) {
      << '\n';
   for (const row& r : rows) {
     md << "| " << r.m->title << " | " << r.ops << " | " << to_string(r.arith) << " | "
-       << ms_text(r.ours.median_ms) << " | " << (r.arith == arithmetic::ia ? "raa " : "ia ")
+       << ms_text(r.ours.median_ms) << " | " << to_string(r.other_arith) << ' '
        << ms_text(r.other.median_ms) << " | " << ms_text(r.ours.min_ms) << " - "
        << ms_text(r.ours.max_ms) << " | " << format("%.2f", r.evals_per_px) << " | "
        << format("%.0f", r.instructions_per_px) << " | " << r.ours.hits << " |";
@@ -567,8 +577,10 @@ int run(int argc, char** argv) {
     md << '\n';
   }
   md << "\nops: the tape's operations (`expression::operations()`, after parse_vm's folding and "
-        "sharing). Arithmetic: ia where the model has sin or cos or at least 20 min and max, "
-        "else raa (`suited_arithmetic` in raycast.hpp). Hits: pixels with a surface, of "
+        "sharing). Arithmetic: ia where the model has sin or cos or at least "
+     << ia_from_choices
+     << " min and max, else raa (`suited_arithmetic` in raycast.hpp). Hits: pixels with a "
+        "surface, of "
      << size * size
      << ". What each side computes: ours, perspective rays from the Table 1 views' direction "
         "(z up), the first root of h along each to the tolerance, proven where it can be; "

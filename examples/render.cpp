@@ -57,7 +57,7 @@ struct settings {
   std::string equation, box, eye, target; // --equation (or --model as @FILE) and its view
   bool model = false;                     // the equation came from --model
   bool custom = false;                    // --equation or --model, not a Table 1 surface
-  bool suited_arithmetic = true;          // -a auto: the equation's arithmetic by its tape
+  bool auto_arithmetic = true;            // -a auto: the equation's arithmetic by its tape
   cost_measure heatmap_of = cost_measure::evaluations;
   double fov = examples::default_fov;
   double ortho = 0; ///< --ortho: an orthographic view this tall; 0: the pinhole
@@ -392,7 +392,7 @@ int run_equation(settings& s, double bytes) {
   if (s.dry_run) return report_dry_run(s, "--equation", bytes);
 
   render_options o = s.render;
-  if (s.suited_arithmetic) o.arith = suited_arithmetic(h.as_tape());
+  if (s.auto_arithmetic) o.arith = suited_arithmetic(h.as_tape());
   o.progress = progress_for("equation", s.quiet);
   const frame f = examples::render_equation(h, view, o);
   write_outputs(f, s);
@@ -431,7 +431,7 @@ const char* const help_footer =
     "\n"
     "The defaults are the fastest configuration that proves its hits: reduced\n"
     "affine arithmetic (interval arithmetic for an equation or model with sin or\n"
-    "cos or at least 20 min and max), beams (a tile pass clears empty space for\n"
+    "cos or many min and max: see -a), beams (a tile pass clears empty space for\n"
     "whole tiles of rays, then each pixel's search starts where its tile\n"
     "stopped), pure bisection with the parallelogram narrowing, verification\n"
     "and outward rounding on.";
@@ -516,8 +516,9 @@ void add_subject_options(CLI::App& app, settings& s, command_line& c) {
 void add_search_options(CLI::App& app, settings& s, command_line& c) {
   app.add_option("-a,--arithmetic", c.arith,
                  "ia (interval), aa (affine), raa (reduced affine), or auto: raa, but ia for an "
-                 "equation or model with sin or cos or at least 20 min and max, where it is "
-                 "faster (suited_arithmetic in raycast.hpp)")
+                 "equation or model with sin or cos or at least " +
+                     std::to_string(ia_from_choices) +
+                     " min and max, where it is faster (suited_arithmetic in raycast.hpp)")
       ->check(CLI::IsMember({"auto", "ia", "aa", "raa"}))
       ->capture_default_str();
   app.add_option("-m,--method", c.method,
@@ -580,8 +581,8 @@ void add_output_options(CLI::App& app, settings& s, command_line& c) {
 /// throws usage_error for a bad one. `all`: every surface into --out-dir.
 bool apply(const command_line& c, settings& s) {
   s.out_dir_given = c.out_dir->count() > 0;
-  s.suited_arithmetic = c.arith == "auto";
-  s.render.arith = s.suited_arithmetic ? arithmetic::raa : c.arithmetics.at(c.arith);
+  s.auto_arithmetic = c.arith == "auto";
+  s.render.arith = s.auto_arithmetic ? arithmetic::raa : c.arithmetics.at(c.arith);
   s.render.method = c.methods.at(c.method);
   s.render.rounding = c.roundings.at(c.rounding);
   s.render.domain = c.domains.at(c.domain);

@@ -84,21 +84,23 @@ inline const char* to_string(arithmetic a) noexcept {
   return "?";
 }
 
+/// The min and max from which suited_arithmetic picks interval arithmetic.
+inline constexpr std::size_t ia_from_choices = 20;
+
 /// The arithmetic that renders tape t fastest, by a rule measured on
 /// bench/models' models and the README's equations: interval arithmetic
 /// where t has sin or cos (reduced AA's are several evaluations of sin or
 /// cos each, and narrow no better: IA took a quarter to a half of reduced
 /// AA's time on the gyroid, with the same evaluations per pixel) or at
-/// least 20 min and max (their kinks leave narrowing little to prove, and
-/// an undecided min is an abs linearized: on bench/models' models IA took
-/// 0.4 to 0.75 of reduced AA's time with 27 or more, reduced AA 0.4 to 0.8
-/// of IA's with 14 or fewer, and the threshold lies between); reduced AA
-/// otherwise, the polynomials of Table 1 among them. A heuristic:
-/// bench/models times both arithmetics; time your own model both ways
-/// (`-a ia`, `-a raa`).
+/// least ia_from_choices min and max (their kinks leave narrowing little
+/// to prove, and an undecided min is an abs linearized: on bench/models'
+/// models IA took 0.4 to 0.75 of reduced AA's time with 27 or more,
+/// reduced AA 0.4 to 0.8 of IA's with 14 or fewer, and the threshold lies
+/// between); reduced AA otherwise, the polynomials of Table 1 among
+/// them. A heuristic: bench/models times both arithmetics; time your own
+/// model both ways (`-a ia`, `-a raa`).
 inline arithmetic suited_arithmetic(const tape& t) noexcept {
-  constexpr std::size_t many_choices = 20;
-  return t.trigonometric() > 0 || t.choices() >= many_choices ? arithmetic::ia : arithmetic::raa;
+  return t.trigonometric() > 0 || t.choices() >= ia_from_choices ? arithmetic::ia : arithmetic::raa;
 }
 
 /// The number type that an arithmetic names under rounding policy R.
