@@ -167,6 +167,7 @@ scene random_ortho_view(rctest::rng& g) {
 template <class X>
 void check_random_scenes(const char* arith) {
   rctest::rng g(20261216);
+  std::size_t tile_proven = 0;
   for (int n = 0; n < 10; ++n) {
     // Every other scene orthographic: parallel rays through the tile pass.
     const scene s = n % 2 ? random_ortho_view(g) : random_view(g);
@@ -208,7 +209,30 @@ void check_random_scenes(const char* arith) {
       CHECK(c.far_proven == 0);
       CHECK(c.false_proven == 0);
     }
+    {
+      // A coarse tolerance: the leaf tiles' forms bracket many first roots
+      // to it, and those pixels take the tile's proof (no search of their
+      // own). Each must still hold its ray's first root.
+      render_options coarse = o;
+      coarse.tolerance = 0.02;
+      const frame f = render<X>(q1, s, coarse);
+      check_frame(f, s, coarse);
+      const scene_check c = check_against_closed_form(f, s, coarse, along(q1));
+      tile_proven += f.totals.tile_proven_hits;
+      INFO(arith << ", quadric " << n << " at tolerance 0.02: " << f.totals.tile_proven_hits
+                 << " hits proven by tiles; " << c.first_failure);
+      CHECK(c.lost == 0);
+      CHECK(c.late == 0);
+      CHECK(c.far_proven == 0);
+      CHECK(c.false_proven == 0);
+      CHECK(f.totals.tile_proven_hits <= f.totals.status_counts[int(pixel_status::verified)]);
+    }
   }
+  // IA's tiles have no form to bracket a root with; AA's do.
+  if constexpr (std::same_as<X, interval<double>>)
+    CHECK(tile_proven == 0);
+  else
+    CHECK(tile_proven > 100);
 }
 
 } // namespace

@@ -235,6 +235,10 @@ struct render_totals {
   std::size_t status_counts[5] = {}; ///< by pixel_status
   std::size_t singular_normals = 0;  ///< hits where the gradient vanished
   std::size_t beam_evaluations = 0;  ///< chunk inclusions of the tile pass (beams)
+  /// Hits the tile pass proved itself, with no inclusion of their own
+  /// (beams, AA: the tile's form brackets the pixel's first root to the
+  /// tolerance; see beam_ray::root_in_band).
+  std::size_t tile_proven_hits = 0;
   /// Tape instructions run, every evaluation's (a surface with a tape, such
   /// as a parsed expression; 0 for any other).
   std::size_t instructions = 0;
@@ -632,21 +636,18 @@ public:
     const std::size_t run_before = counter_ ? *counter_ : 0;
     root_options left = job_.ro;
     left.max_evaluations -= std::min(left.max_evaluations, stats_.inclusion_evaluations());
-    auto result = cast_ray<X>(h, origin_, dir_, lo, hi, left);
+    const auto result = cast_ray<X>(h, origin_, dir_, lo, hi, left);
     stats_ += result.stats;
-    if (result.root) {
-      pending_ = false;
-      const double t = result.root->t;
-      job_.out.status[k_] = pixel_status(1 + int(result.root->status));
-      job_.out.depth[k_] = t;
-      hit_ = origin_ + t * dir_;
-      if (defer_shading_)
-        unshaded_ = true;
-      else
-        shade(surface_normal(h, hit_));
-    }
+    if (result.root) record_hit(h, result.root->t, result.root->status);
     if (counter_) instructions_ += *counter_ - run_before;
     return pending_;
+  }
+  /// A root the tile pass proved in [lo, hi], narrower than the tolerance,
+  /// with every t before it proven to hold none: the pixel's hit, at the
+  /// midpoint, as the search's proven roots are.
+  void proven(const H& h, double lo, double hi) {
+    searched_ = hi;
+    record_hit(h, std::midpoint(lo, hi), root_status::verified);
   }
   /// The hit waits for its normal (defer_shading).
   bool unshaded() const noexcept { return unshaded_; }
@@ -673,6 +674,17 @@ public:
   }
 
 private:
+  void record_hit(const H& h, double t, root_status status) {
+    pending_ = false;
+    job_.out.status[k_] = pixel_status(1 + int(status));
+    job_.out.depth[k_] = t;
+    hit_ = origin_ + t * dir_;
+    if (defer_shading_)
+      unshaded_ = true;
+    else
+      shade(surface_normal(h, hit_));
+  }
+
   const frame_job& job_;
   std::size_t k_;
   glm::dvec3 origin_, dir_, hit_{0.0};
@@ -928,6 +940,7 @@ struct leaf_caster {
   std::vector<beam_ray>& rays;
   std::vector<pixel_search<X, H>>& searches; // the tile's, row-major
   root_stats& stats;
+  std::size_t& tile_proven; ///< hits proven by the tile (proven_by_tile)
   const std::size_t* counter;
   /// A tape's normals in packets (options.packets; false for any other H,
   /// whose dual evaluation costs no dispatch: each search shades its hit).
@@ -952,11 +965,21 @@ struct leaf_caster {
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
-        else
+        else if (proven_by_tile(r, rest)) {
+          searches.back().proven(h, rest.from, rest.first_end);
+          ++tile_proven;
+        } else
           pending = searches.back().search(h, rest.from, rest.first_end) || pending;
       }
     shade_hits(h);
     return pending;
+  }
+  /// Whether the tile's form proved r's first root in [rest.from,
+  /// rest.first_end] (beam_ray::root_in_band), strictly inside the ray's
+  /// domain, and to the tolerance: then its search has nothing to add.
+  bool proven_by_tile(const beam_ray& r, const beam_ray::remainder& rest) const {
+    return X::rounding_type::encloses && r.root_in_band && job.ro.verify && r.t0 < rest.from &&
+           rest.first_end < r.t1 && rest.first_end - rest.from < job.ro.tolerance;
   }
   /// The pixels without a root search the depths [lo, hi], cut to their rays.
   bool next(const pixel_tile& t, const H& h, double lo, double hi, const tile_cost& cost) {
@@ -1017,7 +1040,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   const box cut = clip_box(job.s, job.far, reach);
   const unsigned workers = worker_count(tiles_x * tiles_y, o.threads);
   stats.resize(workers);
-  std::vector<std::size_t> tile_evaluations(workers);
+  std::vector<std::size_t> tile_evaluations(workers), tile_proven(workers);
   std::vector<std::vector<beam_ray>> buffers(workers);
   std::vector<tile_tapes> tapes(shrink ? workers : 0);
   std::vector<tape_pieces> pieces = pieces_for(workers, shrink);
@@ -1045,6 +1068,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                                     rays,
                                     searches[worker],
                                     stats[worker],
+                                    tile_proven[worker],
                                     counter_of(surface),
                                     o.packets && std::same_as<H, tape_ref>};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
@@ -1056,6 +1080,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   job.out.totals.cancelled = !complete;
   for (const std::size_t e : tile_evaluations)
     job.out.totals.beam_evaluations += e;
+  for (const std::size_t n : tile_proven)
+    job.out.totals.tile_proven_hits += n;
   for (const tape_pieces& p : pieces)
     job.out.totals.instructions += p.instructions;
 }

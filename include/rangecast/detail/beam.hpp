@@ -180,6 +180,10 @@ struct beam_ray {
   double reach = 0;               ///< the end of the last chunk not proven empty
   double shared_cost = 0;         ///< the tile inclusions shared out to this pixel
   double shared_instructions = 0; ///< and the tape instructions they ran
+  /// The tile's form proved that [front, reach] holds the ray's first root
+  /// (pixel_band::narrow): f has opposite signs, strictly, just before and
+  /// just after it, inside the ray's domain, and is continuous in between.
+  bool root_in_band = false;
   /// The level of the tile whose front it got: 1 the top tile, 2 a quarter
   /// of it, ...; 0 before the pass.
   std::uint8_t tile_level = 0;
@@ -270,6 +274,9 @@ struct chunk_form {
   std::array<symbol, 3> symbols{}; ///< e_s, e_u, e_v
   double s0 = 0, s1 = 0, sc = 0, sr = 0, uc = 0, ur = 0, vc = 0, vr = 0;
   bool valid = false;
+  /// f is bounded on the chunk and clipped no operand to its domain: h is
+  /// continuous there, so a sign change proves a root.
+  bool continuous = false;
 };
 
 /// A pixel's own part of the last chunk its tile could not exclude (AA).
@@ -303,6 +310,7 @@ public:
     if (!lo.is_bounded() || !hi.is_bounded()) return false;
     s0_ = c.s0;
     s1_ = c.s1;
+    continuous_ = c.continuous;
     lo_ = lo.lower();
     hi_ = hi.upper();
     // One axis: -K f_axis / radius (x - centre) for each pixel's x; 0 for a
@@ -334,8 +342,17 @@ public:
     double lo = std::max(s0_, band_lo), hi = std::min(s1_, band_hi);
     if (!(lo <= hi)) lo = hi = s1_; // no root of this ray in the chunk: past it
     if (hi < r.front) return;       // what is left of the chunk is proven empty already
+    const bool from_band = r.front <= lo;
     r.front = std::max(r.front, lo);
     r.reach = std::max(r.front, hi);
+    // Inside the chunk the form bounds f on this ray by c + fs e_s +- R:
+    // below the band |c + fs e_s| > R with one sign, above it with the
+    // other. A band strictly inside the chunk therefore has a point of each
+    // sign around it, and with f continuous the first root past the front
+    // lies in the band. The front and reach are then the band's own ends,
+    // so that a domain [t0, t1] strictly around them holds both points
+    // (checked where t is known: leaf_caster::first).
+    r.root_in_band = continuous_ && s0_ < band_lo && band_hi < s1_ && from_band;
   }
 
 private:
@@ -358,6 +375,7 @@ private:
   }
 
   double s0_ = 0, s1_ = 0;                                      ///< the chunk's depths
+  bool continuous_ = false;                                     ///< chunk_form::continuous
   double lo_ = 0, hi_ = 0;                                      ///< A -+ W, enclosed
   std::vector<double> column_lo_, column_hi_, row_lo_, row_hi_; ///< -Du (u - uc), -Dv (v - vc)
 };
@@ -514,6 +532,7 @@ private:
         r.shared_instructions += instructions;
         r.front = front;
         r.reach = reach;
+        r.root_in_band = false;
         r.tile_level = std::uint8_t(level);
         if (narrow && r.active()) band_.narrow(r, t, i, j);
       }
@@ -796,7 +815,9 @@ private:
                                 const Eval& eval) {
     const auto [sc, sr] = center_radius(s0, s1);
     const std::array<B, 3> p = points(r.d, r.offset, B(sc, sr, r.es));
+    const unsigned clips = domain_clips;
     const B f = eval(p[0], p[1], p[2]);
+    const bool unclipped = domain_clips == clips;
     const auto range = to_interval(f);
     last_.valid = false;
     if (!contains(range, 0.0)) return chunk::empty;
@@ -816,7 +837,7 @@ private:
       double lo = s0, hi = s1;
       if (!narrow(f, r.es, lo, hi)) return chunk::empty;
       // The whole chunk's form, for the pixels' own narrowing.
-      last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true};
+      last_ = {f, {r.es, r.eu, r.ev}, s0, s1, sc, sr, r.uc, r.ur, r.vc, r.vr, true, unclipped};
       s0 = lo;
       s1 = hi;
     }
