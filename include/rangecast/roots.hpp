@@ -259,13 +259,13 @@ first_root(F&& f, detail::value_type_or_double<X> a, detail::value_type_or_doubl
   static_assert(inclusion_number<X>, "rangecast::first_root<X>: " RANGECAST_ROOT_NUMBER);
   static_assert(!inclusion_number<X> || root_function<F, X>,
                 "rangecast::first_root<X>: " RANGECAST_ROOT_FUNCTION_SHAPE);
-  first_root_result<detail::value_type_or_double<X>> result;
   if constexpr (root_function<F, X>) {
     detail::root_search<X, std::remove_reference_t<F>> search(f, a, b, options);
-    result.root = search.next();
-    result.stats = search.stats();
+    // Built in place from next()'s result, in the caller's (see root_search::next).
+    return first_root_result<detail::value_type_or_double<X>>{search.next(), search.stats()};
+  } else {
+    return first_root_result<detail::value_type_or_double<X>>{};
   }
-  return result;
 }
 
 /// first_root with the library's default number type for T (reduced AA).

@@ -25,7 +25,12 @@ namespace rangecast {
 namespace detail {
 
 /// Pending pieces, left half on top: inline for the usual depth, spilling to
-/// the heap only when a tolerance near 0 asks for very deep splitting.
+/// the heap only when a tolerance near 0 asks for very deep splitting. The
+/// inline pieces are kept field by field, in three arrays: a piece popped
+/// right after its push (the first piece, the left half of a split) is then
+/// read with loads as wide as the stores that wrote it, which the CPU
+/// forwards; a whole-struct copy read 16 bytes across two 8-byte stores and
+/// waited for them to reach the cache, a fifth of a pixel's search.
 template <class T>
 class piece_stack {
 public:
@@ -35,23 +40,32 @@ public:
   };
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
+  void clear() noexcept {
+    size_ = 0;
+    spill_.clear();
+  }
   void push(T lo, T hi, std::uint32_t level = 0) {
-    if (size_ < inline_.size())
-      inline_[size_] = {lo, hi, level};
-    else
+    if (size_ < inline_size) {
+      lo_[size_] = lo;
+      hi_[size_] = hi;
+      level_[size_] = level;
+    } else {
       spill_.push_back({lo, hi, level});
+    }
     ++size_;
   }
   piece pop() noexcept {
     --size_;
-    if (size_ < inline_.size()) return inline_[size_];
+    if (size_ < inline_size) return {lo_[size_], hi_[size_], level_[size_]};
     const piece p = spill_.back();
     spill_.pop_back();
     return p;
   }
 
 private:
-  std::array<piece, 64> inline_;
+  static constexpr std::size_t inline_size = 64;
+  std::array<T, inline_size> lo_, hi_;
+  std::array<std::uint32_t, inline_size> level_;
   std::vector<piece> spill_;
   std::size_t size_ = 0;
 };
@@ -124,15 +138,13 @@ public:
   /// A point enclosure [0, 0]: f is defined at the point and exactly 0 there.
   static bool exactly_zero(const point& v) noexcept { return v.lower() == 0 && v.upper() == 0; }
 
-  /// A root proven in [lo, hi] by other means (an affine form's signs): made
-  /// unique, if asked, by one inclusion of f' that excludes 0.
-  root_estimate<T> proven(T lo, T hi) {
-    root_estimate<T> r{std::midpoint(lo, hi), interval<T>(lo, hi), root_status::verified};
-    if (opt_.uniqueness) {
-      ++stats_.g_evaluations;
-      r.unique = excludes_zero(f_.slope_on(lo, hi));
-    }
-    return r;
+  /// A root proven in [lo, hi] by other means (an affine form's signs),
+  /// into `found`: made unique, if asked, by one inclusion of f' that
+  /// excludes 0. (Written in place: see root_search::next.)
+  RANGECAST_INLINE void proven(T lo, T hi, std::optional<root_estimate<T>>& found) {
+    const bool unique = opt_.uniqueness && proven_unique(lo, hi);
+    found =
+        root_estimate<T>{std::midpoint(lo, hi), interval<T>(lo, hi), root_status::verified, unique};
   }
 
   /// A piece that could not be excluded, verified if asked; nullopt when
@@ -198,6 +210,11 @@ public:
 
 private:
   enum class newton { excluded, proven, unknown };
+
+  RANGECAST_NOINLINE bool proven_unique(T lo, T hi) {
+    ++stats_.g_evaluations;
+    return excludes_zero(f_.slope_on(lo, hi));
+  }
 
   /// N = m - F(m) / G: empty inside [lo, hi] means no root, inside the open
   /// piece proves exactly one (G excludes 0).
@@ -558,69 +575,74 @@ public:
   /// The next root in increasing order; nullopt once the domain is
   /// exhausted. A budget root is the last one.
   std::optional<root_estimate<T>> next() {
-    while (!stack_.empty()) {
-      const auto popped = stack_.pop();
-      piece p{popped.lo, popped.hi, popped.lo, popped.hi, popped.level, popped.level};
-      if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
-        stack_ = {};
-        return root_estimate<T>{std::midpoint(p.lo, p.hi), interval<T>(p.lo, b_),
-                                root_status::budget};
-      }
-      // Inside a piece under refinement (an unproven candidate being
-      // searched again), the tighter tolerance.
-      if (!(p.hi <= refine_hi_)) refine_hi_ = -inf;
-      p.tolerance = p.hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
-
-      // 1. The range test: no zero in F means no root in the piece.
-      const unsigned clips = domain_clips;
-      const X fx = [&] {
-        if constexpr (piecewise) {
-          f_.select(p.level);
-          return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
-        } else {
-          return f_(variable(p.lo, p.hi, t_symbol_));
-        }
-      }();
-      ++stats_.f_evaluations;
-      const auto range = to_interval(fx);
-      if (!contains(range, T(0))) continue;
-      // Only where f is continuous can a sign change prove a root: a bounded
-      // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
-      // root), and no clipped operand means no edge of f's domain.
-      bool bounded = range.is_bounded();
-      if constexpr (affine_form<X>) {
-        if (!bounded) {
-          ++stats_.f_evaluations;
-          if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded)) continue;
-        }
-      }
-      p.continuous = bounded && domain_clips == clips;
-      if constexpr (affine_form<X>)
-        if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) continue;
-
-      // 2. Small enough, or not splittable: a candidate.
-      const T m = std::midpoint(p.lo, p.hi);
-      const bool small = p.hi - p.lo < p.tolerance;
-      if (small || !(p.lo < m && m < p.hi)) {
-        if (auto r = candidate_of(p, fx, m, small)) return r;
-        continue;
-      }
-      // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
-      if (opt_.method != root_method::pure && p.continuous) {
-        std::optional<root_estimate<T>> r;
-        if (decided_by_signs(p, r)) {
-          if (r) return r;
-          continue;
-        }
-      }
-      // 4. Split, left half on top so that roots come out in order.
-      split(p, m);
-      stats_.max_depth = std::max(stats_.max_depth, stack_.size());
-    }
-    return std::nullopt;
+    // One result, which every step writes in place and which is returned
+    // without a copy (first_root's result holds it): a root copied out of
+    // a local was read back in wider loads than its fields were stored
+    // with, which the CPU cannot forward, a stall in every pixel's search.
+    std::optional<root_estimate<T>> found;
+    while (!found && !stack_.empty())
+      step(found);
+    return found;
   }
 
 private:
+  /// The next piece off the stack: excluded, split, pushed back, or its
+  /// root written to `found`.
+  void step(std::optional<root_estimate<T>>& found) {
+    const auto popped = stack_.pop();
+    piece p{popped.lo, popped.hi, popped.lo, popped.hi, popped.level, popped.level};
+    if (stats_.inclusion_evaluations() >= opt_.max_evaluations) {
+      stack_.clear();
+      found =
+          root_estimate<T>{std::midpoint(p.lo, p.hi), interval<T>(p.lo, b_), root_status::budget};
+      return;
+    }
+    // Inside a piece under refinement (an unproven candidate being
+    // searched again), the tighter tolerance.
+    if (!(p.hi <= refine_hi_)) refine_hi_ = -inf;
+    p.tolerance = p.hi <= refine_hi_ ? refined_tolerance_ : T(opt_.tolerance);
+
+    // 1. The range test: no zero in F means no root in the piece.
+    const unsigned clips = domain_clips;
+    const X fx = [&] {
+      if constexpr (piecewise) {
+        f_.select(p.level);
+        return X(f_.recording(variable(p.lo, p.hi, t_symbol_)));
+      } else {
+        return f_(variable(p.lo, p.hi, t_symbol_));
+      }
+    }();
+    ++stats_.f_evaluations;
+    const auto range = to_interval(fx);
+    if (!contains(range, T(0))) return;
+    // Only where f is continuous can a sign change prove a root: a bounded
+    // inclusion means no pole (1/(t - 1) changes sign at t = 1 with no
+    // root), and no clipped operand means no edge of f's domain.
+    bool bounded = range.is_bounded();
+    if constexpr (affine_form<X>) {
+      if (!bounded) {
+        ++stats_.f_evaluations;
+        if (second_say_excludes([&] { return points_.evaluate(p.lo, p.hi); }, &bounded)) return;
+      }
+    }
+    p.continuous = bounded && domain_clips == clips;
+    if constexpr (affine_form<X>)
+      if (opt_.narrowing && !narrow(fx, t_symbol_, p.lo, p.hi)) return;
+
+    // 2. Small enough, or not splittable: a candidate.
+    const T m = std::midpoint(p.lo, p.hi);
+    const bool small = p.hi - p.lo < p.tolerance;
+    if (small || !(p.lo < m && m < p.hi)) {
+      candidate_of(p, fx, m, small, found);
+      return;
+    }
+    // 3. Hybrid: on a monotone piece without a pole the ends' signs decide.
+    if (opt_.method != root_method::pure && p.continuous && decided_by_signs(p, found)) return;
+    // 4. Split, left half on top so that roots come out in order.
+    split(p, m);
+    stats_.max_depth = std::max(stats_.max_depth, stack_.size());
+  }
+
   static constexpr T inf = std::numeric_limits<T>::infinity();
   static constexpr bool piecewise = piecewise_function<F, X>;
 
@@ -647,9 +669,10 @@ private:
   }
 
   /// Step 2: p is below the tolerance (`small`) or cannot be split at its
-  /// midpoint m. Its root, if it is one; nullopt where it holds none or was
-  /// pushed back to be searched again.
-  std::optional<root_estimate<T>> candidate_of(piece& p, const X& fx, T m, bool small) {
+  /// midpoint m. Its root, if it is one, written to `found`; nothing where
+  /// it holds none or was pushed back to be searched again.
+  void candidate_of(piece& p, const X& fx, T m, bool small,
+                    std::optional<root_estimate<T>>& found) {
     const T lo = p.lo, hi = p.hi;
     // The form itself may prove a root in the piece it was evaluated on,
     // which narrowing showed to hold no root outside [lo, hi]: no sign
@@ -657,8 +680,10 @@ private:
     if constexpr (affine_form<X> && X::rounding_type::encloses) {
       if (opt_.verify && p.continuous) {
         const auto [m0, r0] = center_radius(p.piece_lo, p.piece_hi);
-        if (proves_sign_change(fx, t_symbol_, m0, r0, p.piece_lo, p.piece_hi))
-          return points_.proven(lo, hi);
+        if (proves_sign_change(fx, t_symbol_, m0, r0, p.piece_lo, p.piece_hi)) {
+          points_.proven(lo, hi, found);
+          return;
+        }
       }
     } else {
       (void)fx;
@@ -674,7 +699,7 @@ private:
       if (!(p.piece_hi - p.piece_lo < p.tolerance) && p.piece_lo < piece_m &&
           piece_m < p.piece_hi) {
         stack_.push(lo, hi, child_level(p));
-        return std::nullopt;
+        return;
       }
     }
     const auto r = points_.candidate(
@@ -686,14 +711,15 @@ private:
       refine_hi_ = hi;
       refined_tolerance_ = T(opt_.tolerance * opt_.unproven_refinement);
       split(p, m);
-      return std::nullopt;
+      return;
     }
     // Unproven inside a refined piece: the rest of that piece, whose
     // roots the refinement did not exclude, with the finer estimate.
     if (r && r->status != root_status::verified && refine_hi_ != -inf)
-      return root_estimate<T>{r->t, interval<T>(r->enclosure.lower(), refine_hi_),
-                              root_status::tolerance};
-    return r;
+      found = root_estimate<T>{r->t, interval<T>(r->enclosure.lower(), refine_hi_),
+                               root_status::tolerance};
+    else
+      found = r;
   }
 
   /// Step 3 (the hybrid methods): on a piece where G excludes 0, the ends'
@@ -710,7 +736,7 @@ private:
     // The budget cut the refinement short: a budget root, the last,
     // holding what is left of the domain.
     if (root->status == root_status::budget) {
-      stack_ = {};
+      stack_.clear();
       root->enclosure = interval<T>(lo, b_);
       root->unique = false;
     }
