@@ -879,15 +879,19 @@ inline void beam_rays_of(const frame_job& job, const pixel_tile& t, const double
     }
 }
 
+/// The pixels beam_rays_in_lanes computes together.
+inline constexpr int ray_lanes = 16;
+
 /// The same rays, bit for bit, computed a row of up to ray_lanes pixels at
 /// a time, each step over all of them: image_plane::direction and clip()
 /// spelled out per axis in the same operations, in loops without a chain
 /// from one pixel to the next, so that the divisions and square roots of
 /// the row overlap (and -O3 makes the divisions SIMD), where one ray at a
-/// time waits for each in turn.
+/// time waits for each in turn. Every loop runs all ray_lanes lanes (a
+/// fixed count, which GCC makes SIMD), so `us` must hold ray_lanes entries
+/// past the tile's last column; only the tile's own rays are kept.
 inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
                                const double* vs, std::vector<beam_ray>& rays) {
-  constexpr int ray_lanes = 16;
   rays.clear(); // then row-major, as pixel_tile::index counts
   const image_plane& plane = job.plane;
   const bool in_box = job.o.domain == ray_domain::box;
@@ -899,21 +903,21 @@ inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
       const int n = std::min(ray_lanes, t.i1 - i0);
       const double v = vs[j];
       for (int axis = 0; axis < 3; ++axis)
-        for (int k = 0; k < n; ++k)
+        for (int k = 0; k < ray_lanes; ++k)
           w[axis][k] = (plane.forward[axis] + us[i0 + k] * plane.right[axis]) + v * plane.up[axis];
       double scale[ray_lanes];
-      for (int k = 0; k < n; ++k)
+      for (int k = 0; k < ray_lanes; ++k)
         scale[k] = 1.0 / std::sqrt((w[0][k] * w[0][k] + w[1][k] * w[1][k]) + w[2][k] * w[2][k]);
       for (int axis = 0; axis < 3; ++axis)
-        for (int k = 0; k < n; ++k)
+        for (int k = 0; k < ray_lanes; ++k)
           w[axis][k] *= scale[k]; // now the direction
-      for (int k = 0; k < n; ++k) {
+      for (int k = 0; k < ray_lanes; ++k) {
         enter[k] = 0.0;
         exit[k] = in_box ? std::numeric_limits<double>::infinity() : job.far;
       }
       if (in_box)
         for (int axis = 0; axis < 3; ++axis)
-          for (int k = 0; k < n; ++k) {
+          for (int k = 0; k < ray_lanes; ++k) {
             // clip()'s slab step; std::max(a, b) is a < b ? b : a, so a NaN slab end leaves it.
             const double inv = 1.0 / w[axis][k];
             const double a = (b.lo[axis] - eye[axis]) * inv, c = (b.hi[axis] - eye[axis]) * inv;
@@ -1031,9 +1035,10 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   const int tx0 = job.held.x0 / settings.top, ty0 = job.held.y0 / settings.top;
   const std::size_t tiles_x = std::size_t((job.held.x1 - 1) / settings.top + 1 - tx0),
                     tiles_y = std::size_t((job.held.y1 - 1) / settings.top + 1 - ty0);
-  std::vector<double> us(std::size_t(o.width)), vs(std::size_t(o.height));
-  for (int i = 0; i < o.width; ++i)
-    us[std::size_t(i)] = job.plane.u(i);
+  // Padded to whole lanes past the last column (beam_rays_in_lanes).
+  std::vector<double> us(std::size_t(o.width) + ray_lanes), vs(std::size_t(o.height));
+  for (int i = 0; i < o.width + ray_lanes; ++i)
+    us[std::size_t(i)] = job.plane.u(std::min(i, o.width - 1));
   for (int j = 0; j < o.height; ++j)
     vs[std::size_t(j)] = job.plane.v(j);
   const double reach = job.plane.ortho ? std::abs(job.plane.u(0)) + std::abs(job.plane.v(0)) : 0.0;
