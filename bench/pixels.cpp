@@ -58,6 +58,7 @@ struct cell {
   double defaults_ms, scalar_ms, floor_ms;
   std::optional<double> peer_ms;
   std::size_t differing; ///< pixels whose depth, colour or status the packets changed
+  double tile_proven;    ///< the share of hits the tiles proved (beam_ray::root_in_band)
 };
 
 /// Pixels where two frames differ in depth, colour, status or cost.
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
       std::cerr << "pixels: " << surface.title << ' ' << size << "...\n";
       std::vector<double> rendered, scalar, floors, peers, depths;
       std::size_t differing = 0;
+      double tile_proven = 0;
       render_options o;
       o.width = o.height = size;
       o.threads = threads;
@@ -114,6 +116,8 @@ int main(int argc, char** argv) {
         const double floor = floor_ms(surface, view, size, threads, depths);
         if (round < 0) {
           differing = differing_pixels(f, g);
+          tile_proven =
+              f.totals.hits ? double(f.totals.tile_proven_hits) / double(f.totals.hits) : 0;
           continue;
         }
         rendered.push_back(f.totals.seconds * 1e3);
@@ -126,7 +130,7 @@ int main(int argc, char** argv) {
       cells.push_back({std::string(surface.name), std::string(surface.title), size,
                        bench::median(rendered), bench::median(scalar), bench::median(floors),
                        peers.empty() ? std::nullopt : std::optional(bench::median(peers)),
-                       differing});
+                       differing, tile_proven});
     }
   };
   measure(surfaces::sphere{});
@@ -138,10 +142,13 @@ int main(int argc, char** argv) {
   md << "`bench/pixels`: " << threads << " threads, medians of " << reps
      << " rounds after one warm-up, interleaved; the floor is one double evaluation of h per "
         "pixel with its ray set up; one pixel at a time: the defaults without packets (the same "
-        "frame).\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up | "
+        "frame); hits proven by tiles: the hits a leaf tile's form proved, with no search of "
+        "their own.\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up "
+        "| "
         "floor ms | defaults / floor | time / time at "
-     << sizes.front() << " |" << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
-     << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+     << sizes.front() << " | hits proven by tiles |"
+     << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
+     << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
      << (peer.empty() ? "" : "---:|---:|") << '\n';
   double first = 0;
   for (const cell& c : cells) {
@@ -152,7 +159,8 @@ int main(int argc, char** argv) {
        << format("%.2fx", c.scalar_ms / c.defaults_ms) << " | "
        << format(c.floor_ms >= 100 ? "%.0f" : "%.2f", c.floor_ms) << " | "
        << format("%.1fx", c.defaults_ms / c.floor_ms) << " | "
-       << format("%.1fx", c.defaults_ms / first) << " |";
+       << format("%.1fx", c.defaults_ms / first) << " | " << format("%.0f%%", 100 * c.tile_proven)
+       << " |";
     if (!peer.empty())
       md << ' ' << (c.peer_ms ? format("%.1f", *c.peer_ms) : std::string("—")) << " | "
          << (c.peer_ms ? format("%.2f", *c.peer_ms / c.defaults_ms) : std::string("—")) << " |";
