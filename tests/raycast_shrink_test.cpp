@@ -31,6 +31,7 @@ void check_models(const char* arith) {
   rctest::rng g(77);
   const scene s = model_view();
   int seen = 0; // models whose surface the view shows
+  std::size_t tile_proven = 0;
   for (int m = 0; m < 8; ++m) {
     const std::string text = rctest::csg(g, 2 + m % 2);
     const expression h = parse(text);
@@ -55,8 +56,38 @@ void check_models(const char* arith) {
       CHECK(a.unproven.size() <= a.compared / 100 + 2);
       seen += beams && whole.totals.hits > 0;
     }
+    {
+      // A coarse tolerance: leaf tiles prove hits themselves, on the tapes
+      // they shrank (tile_proven_hits), and must agree with per-ray searches
+      // of the whole tape.
+      render_options o;
+      o.width = o.height = 40;
+      o.threads = 2;
+      o.tolerance = 0.02;
+      o.beams = false;
+      o.shrink_tapes = false;
+      const frame per_ray = render<X>(h, s, o);
+      o.beams = true;
+      o.shrink_tapes = true;
+      const frame tiles = render<X>(h, s, o);
+      check_frame(tiles, s, o);
+      const bench::agreement a =
+          bench::compare_frames(per_ray, tiles, o.tolerance * s.bounds.diagonal());
+      tile_proven += tiles.totals.tile_proven_hits;
+      INFO(arith << ", model " << m << " at tolerance 0.02: " << tiles.totals.tile_proven_hits
+                 << " of " << tiles.totals.hits << " hits proven by tiles; "
+                 << (a.broken.empty() ? std::string("none broken") : a.broken[0]) << "\n"
+                 << text);
+      CHECK(a.broken.empty());
+      CHECK(a.unproven.size() <= a.compared / 100 + 2);
+    }
   }
   CHECK(seen >= 4); // some random models are empty in the box, not most
+  // IA's tiles have no form to bracket a root with; AA's do.
+  if constexpr (std::same_as<X, interval<double>>)
+    CHECK(tile_proven == 0);
+  else
+    CHECK(tile_proven > 50);
 }
 
 } // namespace
