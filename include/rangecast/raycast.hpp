@@ -40,6 +40,10 @@
 
 #include <glm/glm.hpp>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "affine.hpp"
 #include "detail/beam.hpp"
 #include "detail/parallel.hpp"
@@ -517,6 +521,26 @@ inline void check(const scene& s) {
   }
 }
 
+/// v holding n copies of x. On Linux a plane of 4 MiB or more is first
+/// advised to be backed by huge pages (where the system's transparent huge
+/// pages are "madvise", as Debian's are): it then takes a page fault per
+/// 2 MiB instead of per 4 KiB, and those faults were most of a 2048 x 2048
+/// frame's serial set-up (the planes of a 512 x 512 frame are below it).
+template <class T>
+void fill_plane(std::vector<T>& v, std::size_t n, const T& x) {
+  v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t page = 4096;
+  const auto start = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t lo = (start + page - 1) & ~(page - 1),
+                       hi = (start + n * sizeof(T)) & ~(page - 1);
+  // Advice only: where it is refused, the pages are small ones.
+  if (n * sizeof(T) >= (std::size_t(4) << 20) && hi > lo)
+    (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#endif
+  v.assign(n, x);
+}
+
 /// A frame of n pixels, every pixel a miss; says how much memory it wanted
 /// when there is not enough.
 inline frame blank_frame(const scene& s, int width, int height) {
@@ -525,13 +549,13 @@ inline frame blank_frame(const scene& s, int width, int height) {
   out.height = height;
   const std::size_t n = std::size_t(width) * std::size_t(height);
   try {
-    out.color.assign(n, glm::vec3(s.background));
-    out.depth.assign(n, std::numeric_limits<double>::infinity());
-    out.cost.assign(n, 0);
-    out.instructions.assign(n, 0);
-    out.status.assign(n, pixel_status::miss);
-    out.singular.assign(n, 0);
-    out.beam_level.assign(n, 0);
+    fill_plane(out.color, n, glm::vec3(s.background));
+    fill_plane(out.depth, n, std::numeric_limits<double>::infinity());
+    fill_plane(out.cost, n, 0.0f);
+    fill_plane(out.instructions, n, 0.0f);
+    fill_plane(out.status, n, pixel_status::miss);
+    fill_plane(out.singular, n, std::uint8_t(0));
+    fill_plane(out.beam_level, n, std::uint8_t(0));
   } catch (const std::bad_alloc&) {
     throw std::length_error("render: a " + std::to_string(width) + "x" + std::to_string(height) +
                             " frame needs " +
