@@ -30,7 +30,8 @@ namespace detail {
 /// right after its push (the first piece, the left half of a split) is then
 /// read with loads as wide as the stores that wrote it, which the CPU
 /// forwards; a whole-struct copy read 16 bytes across two 8-byte stores and
-/// waited for them to reach the cache, a fifth of a pixel's search.
+/// waited for them to reach the cache (a sixth of root_search::next's time
+/// in a Sphere frame, by perf).
 template <class T>
 class piece_stack {
 public:
