@@ -269,3 +269,31 @@ TEST_CASE("cast_ray finds the sphere's first hit", "[raycast][cast_ray]") {
   const auto miss = cast_ray<affine<double, 16>>(s, {0, 2, 5}, {0, 0, -1}, 0.0, 10.0, ro);
   CHECK_FALSE(miss.root);
 }
+
+TEST_CASE("a blank frame: every plane filled, on any thread count", "[raycast][frame]") {
+  scene s;
+  s.background = {0.25, 0.5, 0.75};
+  // 300 x 300 is past the size whose planes fill in parallel; 7 x 5 is not.
+  for (const auto& [width, height] : {std::pair{300, 300}, std::pair{7, 5}})
+    for (const unsigned threads : {1u, 2u, 3u}) {
+      const frame f = detail::blank_frame(s, width, height, threads);
+      const std::size_t n = std::size_t(width) * std::size_t(height);
+      INFO(width << "x" << height << " on " << threads << " threads");
+      REQUIRE(f.width == width);
+      REQUIRE(f.height == height);
+      REQUIRE(f.color.size() == n);
+      REQUIRE(f.depth.size() == n);
+      REQUIRE(f.cost.size() == n);
+      REQUIRE(f.instructions.size() == n);
+      REQUIRE(f.status.size() == n);
+      REQUIRE(f.singular.size() == n);
+      REQUIRE(f.beam_level.size() == n);
+      std::size_t wrong = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        wrong += f.color[k] != glm::vec3(s.background) ||
+                 f.depth[k] != std::numeric_limits<double>::infinity() || f.cost[k] != 0 ||
+                 f.instructions[k] != 0 || f.status[k] != pixel_status::miss ||
+                 f.singular[k] != 0 || f.beam_level[k] != 0;
+      CHECK(wrong == 0);
+    }
+}

@@ -541,21 +541,35 @@ void fill_plane(std::vector<T>& v, std::size_t n, const T& x) {
   v.assign(n, x);
 }
 
-/// A frame of n pixels, every pixel a miss; says how much memory it wanted
-/// when there is not enough.
-inline frame blank_frame(const scene& s, int width, int height) {
+/// A frame of n pixels, every pixel a miss, its planes filled on up to
+/// `threads` threads (their first touch is the system zeroing each page: a
+/// fifth of a single 2048 x 2048 render on one thread); says how much
+/// memory it wanted when there is not enough.
+inline frame blank_frame(const scene& s, int width, int height, unsigned threads = 1) {
   frame out;
   out.width = width;
   out.height = height;
   const std::size_t n = std::size_t(width) * std::size_t(height);
   try {
-    fill_plane(out.color, n, glm::vec3(s.background));
-    fill_plane(out.depth, n, std::numeric_limits<double>::infinity());
-    fill_plane(out.cost, n, 0.0f);
-    fill_plane(out.instructions, n, 0.0f);
-    fill_plane(out.status, n, pixel_status::miss);
-    fill_plane(out.singular, n, std::uint8_t(0));
-    fill_plane(out.beam_level, n, std::uint8_t(0));
+    // The largest planes first, so that the threads end together.
+    parallel_for(7, n >= (std::size_t(1) << 16) ? threads : 1, [&](std::size_t plane, unsigned) {
+      switch (plane) {
+      case 0:
+        return fill_plane(out.color, n, glm::vec3(s.background));
+      case 1:
+        return fill_plane(out.depth, n, std::numeric_limits<double>::infinity());
+      case 2:
+        return fill_plane(out.cost, n, 0.0f);
+      case 3:
+        return fill_plane(out.instructions, n, 0.0f);
+      case 4:
+        return fill_plane(out.status, n, pixel_status::miss);
+      case 5:
+        return fill_plane(out.singular, n, std::uint8_t(0));
+      default:
+        return fill_plane(out.beam_level, n, std::uint8_t(0));
+      }
+    });
   } catch (const std::bad_alloc&) {
     throw std::length_error("render: a " + std::to_string(width) + "x" + std::to_string(height) +
                             " frame needs " +
@@ -1124,7 +1138,7 @@ frame render_frame(const H& h, const scene& s, const render_options& o) {
   const bool tiles = o.beams && beams_serve(plane);
   const pixel_rect wanted = o.region.value_or(pixel_rect{0, 0, o.width, o.height});
   const pixel_rect held = tiles ? whole_tiles(wanted, o) : wanted;
-  frame out = blank_frame(s, held.width(), held.height());
+  frame out = blank_frame(s, held.width(), held.height(), o.threads);
   frame_job job{s, o, out, search_options(s, o), far_plane(s), plane, held};
   std::vector<root_stats> stats;
   // A surface with a tape is cast through a reference to it, so that its
