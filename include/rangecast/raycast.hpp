@@ -543,7 +543,7 @@ void fill_plane(std::vector<T>& v, std::size_t n, const T& x) {
 
 /// A frame of n pixels, every pixel a miss, its planes filled on up to
 /// `threads` threads (their first touch is the system zeroing each page: a
-/// fifth of a single 2048 x 2048 render on one thread); says how much
+/// quarter of a 2048 x 2048 render on one thread, by perf); says how much
 /// memory it wanted when there is not enough.
 inline frame blank_frame(const scene& s, int width, int height, unsigned threads = 1) {
   frame out;
