@@ -35,6 +35,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "packet.hpp"
 #include "scalar.hpp"
 
 namespace rangecast {
@@ -491,6 +492,133 @@ RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slo
     break;
   case tape_op::max:
     out = max(a, s[i.b]);
+    break;
+  }
+}
+
+/// Lane by lane into out, in place, not through a packet returned and
+/// copied. A plain number's lanes are all computed before any is stored, so
+/// that GCC vectorizes the loop without proving that out is neither a nor b.
+template <std::size_t N, class V, class F>
+RANGECAST_INLINE void each_lane(V* out, const V* a, const V* b, F f) {
+  if constexpr (std::is_arithmetic_v<V>) {
+    V r[N];
+    for (std::size_t k = 0; k < N; ++k)
+      r[k] = f(a[k], b[k]);
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = r[k];
+  } else {
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = f(a[k], b[k]);
+  }
+}
+
+/// The scalar pow's squarings (scalar.hpp) on all lanes at once, into out:
+/// the same products, but for the scalar's first (1 times a power of a, exact)
+/// and last (a square no product reads).
+template <std::size_t N, class V>
+RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
+  unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);
+  V base[N], result[N];
+  for (std::size_t k = 0; k < N; ++k)
+    base[k] = a[k], result[k] = V(1);
+  for (bool first = true; m != 0; m >>= 1) {
+    if (m & 1) {
+      for (std::size_t k = 0; k < N; ++k)
+        result[k] = first ? base[k] : result[k] * base[k];
+      first = false;
+    }
+    if (m > 1)
+      for (std::size_t k = 0; k < N; ++k)
+        base[k] *= base[k];
+  }
+  for (std::size_t k = 0; k < N; ++k)
+    out[k] = n < 0 ? V(1) / result[k] : result[k];
+}
+
+/// Instruction i on packets: each lane as X alone runs it (execute), and for
+/// a double's pow the packet's own squarings, on all lanes at once.
+template <class V, std::size_t N, class Slots>
+RANGECAST_INLINE void execute(const tape_instruction& i, packet<V, N>& out, const packet<V, N>& a,
+                              Slots& s) {
+  using S = tape_scalar_t<V>;
+  V* const o = &out[0];
+  const V* const x = &a[0];
+  const auto lanes = [&](auto f) { each_lane<N>(o, x, &s[i.b][0], f); };
+  const S c = S(i.c);
+  const int n = i.n;
+  // One case per tape_op, each its own operation: alike on purpose.
+  switch (i.op) {
+  case tape_op::variable:
+    break;
+  case tape_op::constant:
+    out = packet<V, N>(V(c));
+    break;
+  case tape_op::add:
+    lanes([](const V& u, const V& v) { return u + v; });
+    break;
+  case tape_op::sub:
+    lanes([](const V& u, const V& v) { return u - v; });
+    break;
+  case tape_op::mul:
+    lanes([](const V& u, const V& v) { return u * v; });
+    break;
+  case tape_op::div:
+    lanes([](const V& u, const V& v) { return u / v; });
+    break;
+  case tape_op::add_c:
+    lanes([c](const V& u, const V&) { return u + c; });
+    break;
+  case tape_op::sub_c:
+    lanes([c](const V& u, const V&) { return u - c; });
+    break;
+  case tape_op::rsub_c:
+    lanes([c](const V& u, const V&) { return c - u; });
+    break;
+  case tape_op::mul_c:
+    lanes([c](const V& u, const V&) { return c * u; });
+    break;
+  case tape_op::div_c:
+    lanes([c](const V& u, const V&) { return u / c; });
+    break;
+  case tape_op::rdiv_c:
+    lanes([c](const V& u, const V&) { return c / u; });
+    break;
+  case tape_op::neg:
+    lanes([](const V& u, const V&) { return -u; });
+    break;
+  case tape_op::sqr:
+    lanes([](const V& u, const V&) { return sqr(u); });
+    break;
+  case tape_op::pow:
+    if constexpr (std::floating_point<V>)
+      power_lanes<N>(o, x, n);
+    else
+      lanes([n](const V& u, const V&) { return pow(u, n); });
+    break;
+  case tape_op::sqrt:
+    lanes([](const V& u, const V&) { return sqrt(u); });
+    break;
+  case tape_op::exp:
+    lanes([](const V& u, const V&) { return exp(u); });
+    break;
+  case tape_op::log:
+    lanes([](const V& u, const V&) { return log(u); });
+    break;
+  case tape_op::sin:
+    lanes([](const V& u, const V&) { return sin(u); });
+    break;
+  case tape_op::cos:
+    lanes([](const V& u, const V&) { return cos(u); });
+    break;
+  case tape_op::abs:
+    lanes([](const V& u, const V&) { return abs(u); });
+    break;
+  case tape_op::min:
+    lanes([](const V& u, const V& v) { return min(u, v); });
+    break;
+  case tape_op::max:
+    lanes([](const V& u, const V& v) { return max(u, v); });
     break;
   }
 }
