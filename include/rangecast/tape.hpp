@@ -496,41 +496,44 @@ RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slo
   }
 }
 
-/// Lane by lane into out, in place, not through a packet returned and
-/// copied. A plain number's lanes are all computed before any is stored, so
-/// that GCC vectorizes the loop without proving that out is neither a nor b.
+/// Lane k of out as lane(k), for every k, in place: not through a packet
+/// returned and copied. A plain number's lanes are all computed before any
+/// is stored, so that GCC vectorizes the loop without proving that out is
+/// not an operand.
 template <std::size_t N, class V, class F>
-RANGECAST_INLINE void each_lane(V* out, const V* a, const V* b, F f) {
+RANGECAST_INLINE void each_lane(V* out, F lane) {
   if constexpr (std::is_arithmetic_v<V>) {
     V r[N];
     for (std::size_t k = 0; k < N; ++k)
-      r[k] = f(a[k], b[k]);
+      r[k] = lane(k);
     for (std::size_t k = 0; k < N; ++k)
       out[k] = r[k];
   } else {
     for (std::size_t k = 0; k < N; ++k)
-      out[k] = f(a[k], b[k]);
+      out[k] = lane(k);
   }
 }
 
 /// The scalar pow's squarings (scalar.hpp) on all lanes at once, into out:
-/// the same products, but for the scalar's first (1 times a power of a, exact)
-/// and last (a square no product reads).
+/// its products but two, 1 times the first power it takes (exact) and the
+/// square after the last (read by none).
 template <std::size_t N, class V>
 RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
   unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);
   V base[N], result[N];
   for (std::size_t k = 0; k < N; ++k)
-    base[k] = a[k], result[k] = V(1);
-  for (bool first = true; m != 0; m >>= 1) {
-    if (m & 1) {
+    base[k] = a[k];
+  for (; m != 0 && !(m & 1); m >>= 1)
+    for (std::size_t k = 0; k < N; ++k)
+      base[k] *= base[k];
+  for (std::size_t k = 0; k < N; ++k)
+    result[k] = m == 0 ? V(1) : base[k];
+  for (m >>= 1; m != 0; m >>= 1) {
+    for (std::size_t k = 0; k < N; ++k)
+      base[k] *= base[k];
+    if (m & 1)
       for (std::size_t k = 0; k < N; ++k)
-        result[k] = first ? base[k] : result[k] * base[k];
-      first = false;
-    }
-    if (m > 1)
-      for (std::size_t k = 0; k < N; ++k)
-        base[k] *= base[k];
+        result[k] *= base[k];
   }
   for (std::size_t k = 0; k < N; ++k)
     out[k] = n < 0 ? V(1) / result[k] : result[k];
@@ -544,81 +547,94 @@ RANGECAST_INLINE void execute(const tape_instruction& i, packet<V, N>& out, cons
   using S = tape_scalar_t<V>;
   V* const o = &out[0];
   const V* const x = &a[0];
-  const auto lanes = [&](auto f) { each_lane<N>(o, x, &s[i.b][0], f); };
-  const S c = S(i.c);
-  const int n = i.n;
+  // Each kind of operand read only by the operations that have it: the
+  // slot of b, the constant c and n are not fetched for every instruction.
+  const auto unary = [&](auto f) { each_lane<N>(o, [&](std::size_t k) { return f(x[k]); }); };
+  const auto binary = [&](auto f) {
+    const V* const y = &s[i.b][0];
+    each_lane<N>(o, [&](std::size_t k) { return f(x[k], y[k]); });
+  };
+  const auto with_c = [&](auto f) {
+    const S c = S(i.c);
+    unary([&](const V& u) { return f(u, c); });
+  };
   // One case per tape_op, each its own operation: alike on purpose.
   switch (i.op) {
   case tape_op::variable:
     break;
   case tape_op::constant:
-    out = packet<V, N>(V(c));
+    out = packet<V, N>(V(S(i.c)));
     break;
   case tape_op::add:
-    lanes([](const V& u, const V& v) { return u + v; });
+    binary([](const V& u, const V& v) { return u + v; });
     break;
   case tape_op::sub:
-    lanes([](const V& u, const V& v) { return u - v; });
+    binary([](const V& u, const V& v) { return u - v; });
     break;
   case tape_op::mul:
-    lanes([](const V& u, const V& v) { return u * v; });
+    binary([](const V& u, const V& v) { return u * v; });
     break;
   case tape_op::div:
-    lanes([](const V& u, const V& v) { return u / v; });
+    binary([](const V& u, const V& v) { return u / v; });
     break;
   case tape_op::add_c:
-    lanes([c](const V& u, const V&) { return u + c; });
+    with_c([](const V& u, S c) { return u + c; });
     break;
   case tape_op::sub_c:
-    lanes([c](const V& u, const V&) { return u - c; });
+    with_c([](const V& u, S c) { return u - c; });
     break;
   case tape_op::rsub_c:
-    lanes([c](const V& u, const V&) { return c - u; });
+    with_c([](const V& u, S c) { return c - u; });
     break;
   case tape_op::mul_c:
-    lanes([c](const V& u, const V&) { return c * u; });
+    with_c([](const V& u, S c) { return c * u; });
     break;
   case tape_op::div_c:
-    lanes([c](const V& u, const V&) { return u / c; });
+    with_c([](const V& u, S c) { return u / c; });
     break;
   case tape_op::rdiv_c:
-    lanes([c](const V& u, const V&) { return c / u; });
+    with_c([](const V& u, S c) { return c / u; });
     break;
   case tape_op::neg:
-    lanes([](const V& u, const V&) { return -u; });
+    unary([](const V& u) { return -u; });
     break;
   case tape_op::sqr:
-    lanes([](const V& u, const V&) { return sqr(u); });
+    unary([](const V& u) { return sqr(u); });
     break;
   case tape_op::pow:
     if constexpr (std::floating_point<V>)
-      power_lanes<N>(o, x, n);
+      power_lanes<N>(o, x, i.n);
     else
-      lanes([n](const V& u, const V&) { return pow(u, n); });
+      unary([n = i.n](const V& u) { return pow(u, n); });
     break;
   case tape_op::sqrt:
-    lanes([](const V& u, const V&) { return sqrt(u); });
+    unary([](const V& u) { return sqrt(u); });
     break;
   case tape_op::exp:
-    lanes([](const V& u, const V&) { return exp(u); });
+    unary([](const V& u) { return exp(u); });
     break;
   case tape_op::log:
-    lanes([](const V& u, const V&) { return log(u); });
+    unary([](const V& u) { return log(u); });
     break;
   case tape_op::sin:
-    lanes([](const V& u, const V&) { return sin(u); });
+    unary([](const V& u) { return sin(u); });
     break;
   case tape_op::cos:
-    lanes([](const V& u, const V&) { return cos(u); });
+    unary([](const V& u) { return cos(u); });
     break;
   case tape_op::abs:
-    lanes([](const V& u, const V&) { return abs(u); });
+    unary([](const V& u) { return abs(u); });
     break;
   case tape_op::min:
-    lanes([](const V& u, const V& v) { return min(u, v); });
+    binary([](const V& u, const V& v) { return min(u, v); });
     break;
   case tape_op::max:
-    lanes([](const V& u, const V& v) { return max(u, v); });
+    binary([](const V& u, const V& v) { return max(u, v); });
+    break;
+  default: // none: a bound check the dispatch of each instruction would pay
+#if defined(__GNUC__)
+    __builtin_unreachable();
+#endif
     break;
   }
 }
