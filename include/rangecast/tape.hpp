@@ -516,18 +516,24 @@ RANGECAST_INLINE void each_lane(V* out, F lane) {
 
 /// The scalar pow's squarings (scalar.hpp) on all lanes at once, into out:
 /// its products but two, 1 times the first power it takes (exact) and the
-/// square after the last (read by none).
+/// square after the last (read by none). Each test is outside the lane
+/// loops, so that no lane computes both sides of it (1 / x for every n).
 template <std::size_t N, class V>
 RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
   unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);
+  if (m == 0) {
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = V(1);
+    return;
+  }
   V base[N], result[N];
   for (std::size_t k = 0; k < N; ++k)
     base[k] = a[k];
-  for (; m != 0 && !(m & 1); m >>= 1)
+  for (; !(m & 1); m >>= 1)
     for (std::size_t k = 0; k < N; ++k)
       base[k] *= base[k];
   for (std::size_t k = 0; k < N; ++k)
-    result[k] = m == 0 ? V(1) : base[k];
+    result[k] = base[k];
   for (m >>= 1; m != 0; m >>= 1) {
     for (std::size_t k = 0; k < N; ++k)
       base[k] *= base[k];
@@ -535,8 +541,12 @@ RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
       for (std::size_t k = 0; k < N; ++k)
         result[k] *= base[k];
   }
-  for (std::size_t k = 0; k < N; ++k)
-    out[k] = n < 0 ? V(1) / result[k] : result[k];
+  if (n < 0)
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = V(1) / result[k];
+  else
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = result[k];
 }
 
 /// Instruction i on packets: each lane as X alone runs it (execute), and for
