@@ -3,7 +3,7 @@
 // equations, random CSG models, and random tapes of every operation built
 // from SSA nodes, pow with n = 0, negative and huge n and division by zero
 // among them) run on packets of double, interval, affine, reduced AA and
-// dual<double, 3> for N = 1, 2, 4 and 16 on random lanes with edges mixed
+// dual<double, 3> for N = 1, 2, 4, 16 and 24 on random lanes with edges mixed
 // in (zeros of both signs, infinities, NaN, empty and entire sets, operands
 // outside sqrt's and log's domains beside good ones, ties of min and max),
 // and every lane must equal the scalar tape's result bit for bit (NaN equal
@@ -354,6 +354,7 @@ void check_all_widths(const H& h, rng& g, tally& out, const std::string& what, i
     check_lanes<X, 2>(h, g, out, what);
     check_lanes<X, 4>(h, g, out, what);
     check_lanes<X, 16>(h, g, out, what);
+    check_lanes<X, 24>(h, g, out, what); // a double's lanes: a block of 16, then part of one
   }
 }
 

@@ -496,21 +496,33 @@ RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slo
   }
 }
 
-/// Lane k of out as lane(k), for every k, in place: not through a packet
-/// returned and copied. A plain number's lanes are all computed before any
-/// is stored, so that GCC vectorizes the loop without proving that out is
-/// not an operand.
+/// How many lanes each_lane computes before it stores them, as measured on
+/// Table 1's tapes: a double's in blocks of 128 bytes (8 SSE registers),
+/// which the compiler vectorizes without proving that out is no operand;
+/// an interval's or affine form's one at a time (staged, they ran up to
+/// 1.6x slower); any other's (dual) all N at once, as a packet's own
+/// operations do (one at a time, 1.2x slower).
+template <class V, std::size_t N>
+consteval std::size_t lane_block() {
+  if constexpr (std::is_arithmetic_v<V>)
+    return 128 / sizeof(V) < N ? 128 / sizeof(V) : N;
+  else if constexpr (requires { typename V::rounding_type; })
+    return 1;
+  else
+    return N;
+}
+
+/// Lane k of out as lane(k), for every k, into out's slot: not through a
+/// packet returned and copied.
 template <std::size_t N, class V, class F>
 RANGECAST_INLINE void each_lane(V* out, F lane) {
-  if constexpr (std::is_arithmetic_v<V>) {
-    V r[N];
-    for (std::size_t k = 0; k < N; ++k)
-      r[k] = lane(k);
-    for (std::size_t k = 0; k < N; ++k)
-      out[k] = r[k];
-  } else {
-    for (std::size_t k = 0; k < N; ++k)
-      out[k] = lane(k);
+  constexpr std::size_t block = lane_block<V, N>();
+  for (std::size_t k0 = 0; k0 < N; k0 += block) {
+    V r[block];
+    for (std::size_t k = 0; k < block && k0 + k < N; ++k)
+      r[k] = lane(k0 + k);
+    for (std::size_t k = 0; k < block && k0 + k < N; ++k)
+      out[k0 + k] = r[k];
   }
 }
 
