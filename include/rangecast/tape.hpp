@@ -35,6 +35,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "packet.hpp"
 #include "scalar.hpp"
 
 namespace rangecast {
@@ -492,6 +493,193 @@ RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slo
   case tape_op::max:
     out = max(a, s[i.b]);
     break;
+  }
+}
+
+/// How many lanes each_lane computes before it stores them, as measured on
+/// Table 1's tapes: a double's in blocks of 128 bytes (8 SSE registers),
+/// which the compiler vectorizes without proving that out is no operand;
+/// an interval's or affine form's one at a time (staged, they ran up to
+/// 1.6x slower); any other's (dual) all N at once, as a packet's own
+/// operations do (one at a time, 1.2x slower).
+template <class V, std::size_t N>
+consteval std::size_t lane_block() {
+  if constexpr (std::is_arithmetic_v<V>)
+    return 128 / sizeof(V) < N ? 128 / sizeof(V) : N;
+  else if constexpr (requires { typename V::rounding_type; })
+    return 1;
+  else
+    return N;
+}
+
+/// Lane k of out as lane(k), for every k, into out's slot: not through a
+/// packet returned and copied.
+template <std::size_t N, class V, class F>
+RANGECAST_INLINE void each_lane(V* out, F lane) {
+  constexpr std::size_t block = lane_block<V, N>();
+  for (std::size_t k0 = 0; k0 < N; k0 += block) {
+    V r[block];
+    for (std::size_t k = 0; k < block && k0 + k < N; ++k)
+      r[k] = lane(k0 + k);
+    for (std::size_t k = 0; k < block && k0 + k < N; ++k)
+      out[k0 + k] = r[k];
+  }
+}
+
+/// The scalar pow's squarings (scalar.hpp) on all lanes at once, into out:
+/// its products but two, 1 times the first power it takes (exact) and the
+/// square after the last (read by none). Each test is outside the lane
+/// loops, so that no lane computes both sides of it (1 / x for every n).
+template <std::size_t N, class V>
+RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
+  unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);
+  if (m == 0) {
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = V(1);
+    return;
+  }
+  V base[N], result[N];
+  for (std::size_t k = 0; k < N; ++k)
+    base[k] = a[k];
+  for (; !(m & 1); m >>= 1)
+    for (std::size_t k = 0; k < N; ++k)
+      base[k] *= base[k];
+  for (std::size_t k = 0; k < N; ++k)
+    result[k] = base[k];
+  for (m >>= 1; m != 0; m >>= 1) {
+    for (std::size_t k = 0; k < N; ++k)
+      base[k] *= base[k];
+    if (m & 1)
+      for (std::size_t k = 0; k < N; ++k)
+        result[k] *= base[k];
+  }
+  if (n < 0)
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = V(1) / result[k];
+  else
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = result[k];
+}
+
+/// The lanes of one instruction on packets, by the operands its operation
+/// has: the slot of b, the constant c and n are fetched only by the
+/// operations that read them, not for every instruction.
+template <class V, std::size_t N, class Slots>
+struct lane_step {
+  using S = tape_scalar_t<V>;
+  const tape_instruction& i;
+  V* out;
+  const V* a;
+  Slots& s;
+
+  template <class F>
+  RANGECAST_INLINE void unary(F f) const {
+    each_lane<N>(out, [&](std::size_t k) { return f(a[k]); });
+  }
+  template <class F>
+  RANGECAST_INLINE void binary(F f) const {
+    const V* const b = &s[i.b][0];
+    each_lane<N>(out, [&](std::size_t k) { return f(a[k], b[k]); });
+  }
+  template <class F>
+  RANGECAST_INLINE void with_c(F f) const {
+    const S c = S(i.c);
+    unary([&](const V& u) { return f(u, c); });
+  }
+};
+
+/// Past every tape_op's case: where the compiler can be told so, the
+/// dispatch of each instruction then has no bound check (measured: without
+/// it, a reduced form's batched torus ran 1.3x slower, by GCC's layout).
+[[noreturn]] inline void no_other_op() noexcept {
+#if defined(__GNUC__)
+  __builtin_unreachable();
+#elif defined(_MSC_VER)
+  __assume(0);
+#endif
+}
+
+/// Instruction i on packets: each lane as X alone runs it (execute), and for
+/// a double's pow the packet's own squarings, on all lanes at once.
+template <class V, std::size_t N, class Slots>
+RANGECAST_INLINE void execute(const tape_instruction& i, packet<V, N>& out, const packet<V, N>& a,
+                              Slots& s) {
+  const lane_step<V, N, Slots> l{i, &out[0], &a[0], s};
+  // One case per tape_op, each its own operation: alike on purpose.
+  switch (i.op) {
+  case tape_op::variable:
+    break;
+  case tape_op::constant:
+    out = packet<V, N>(V(tape_scalar_t<V>(i.c)));
+    break;
+  case tape_op::add:
+    l.binary([](const V& u, const V& v) { return u + v; });
+    break;
+  case tape_op::sub:
+    l.binary([](const V& u, const V& v) { return u - v; });
+    break;
+  case tape_op::mul:
+    l.binary([](const V& u, const V& v) { return u * v; });
+    break;
+  case tape_op::div:
+    l.binary([](const V& u, const V& v) { return u / v; });
+    break;
+  case tape_op::add_c:
+    l.with_c([](const V& u, auto c) { return u + c; });
+    break;
+  case tape_op::sub_c:
+    l.with_c([](const V& u, auto c) { return u - c; });
+    break;
+  case tape_op::rsub_c:
+    l.with_c([](const V& u, auto c) { return c - u; });
+    break;
+  case tape_op::mul_c:
+    l.with_c([](const V& u, auto c) { return c * u; });
+    break;
+  case tape_op::div_c:
+    l.with_c([](const V& u, auto c) { return u / c; });
+    break;
+  case tape_op::rdiv_c:
+    l.with_c([](const V& u, auto c) { return c / u; });
+    break;
+  case tape_op::neg:
+    l.unary([](const V& u) { return -u; });
+    break;
+  case tape_op::sqr:
+    l.unary([](const V& u) { return sqr(u); });
+    break;
+  case tape_op::pow:
+    if constexpr (std::floating_point<V>)
+      power_lanes<N>(l.out, l.a, i.n);
+    else
+      l.unary([n = i.n](const V& u) { return pow(u, n); });
+    break;
+  case tape_op::sqrt:
+    l.unary([](const V& u) { return sqrt(u); });
+    break;
+  case tape_op::exp:
+    l.unary([](const V& u) { return exp(u); });
+    break;
+  case tape_op::log:
+    l.unary([](const V& u) { return log(u); });
+    break;
+  case tape_op::sin:
+    l.unary([](const V& u) { return sin(u); });
+    break;
+  case tape_op::cos:
+    l.unary([](const V& u) { return cos(u); });
+    break;
+  case tape_op::abs:
+    l.unary([](const V& u) { return abs(u); });
+    break;
+  case tape_op::min:
+    l.binary([](const V& u, const V& v) { return min(u, v); });
+    break;
+  case tape_op::max:
+    l.binary([](const V& u, const V& v) { return max(u, v); });
+    break;
+  default:
+    no_other_op();
   }
 }
 
