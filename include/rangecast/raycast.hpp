@@ -521,13 +521,15 @@ inline void check(const scene& s) {
   }
 }
 
-/// v holding n copies of x. On Linux a plane of 4 MiB or more is first
+/// Room for n values in v, on the calling thread (so that a frame's memory
+/// comes from one allocator arena). On Linux a plane of 4 MiB or more is
 /// advised to be backed by huge pages (where the system's transparent huge
-/// pages are "madvise", as Debian's are): it then takes a page fault per
-/// 2 MiB instead of per 4 KiB, and those faults were most of a 2048 x 2048
-/// frame's serial set-up (the planes of a 512 x 512 frame are below it).
+/// pages are "madvise", as Debian's are): its first touch then takes a page
+/// fault per 2 MiB instead of per 4 KiB, and those faults were most of a
+/// 2048 x 2048 frame's serial set-up (a 512 x 512 frame's planes are below
+/// the size).
 template <class T>
-void fill_plane(std::vector<T>& v, std::size_t n, const T& x) {
+void reserve_plane(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t page = 4096;
@@ -538,7 +540,6 @@ void fill_plane(std::vector<T>& v, std::size_t n, const T& x) {
   if (n * sizeof(T) >= (std::size_t(4) << 20) && hi > lo)
     (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
 #endif
-  v.assign(n, x);
 }
 
 /// A frame of n pixels, every pixel a miss, its planes filled on up to
@@ -551,23 +552,31 @@ inline frame blank_frame(const scene& s, int width, int height, unsigned threads
   out.height = height;
   const std::size_t n = std::size_t(width) * std::size_t(height);
   try {
-    // The largest planes first, so that the threads end together.
+    reserve_plane(out.color, n);
+    reserve_plane(out.depth, n);
+    reserve_plane(out.cost, n);
+    reserve_plane(out.instructions, n);
+    reserve_plane(out.status, n);
+    reserve_plane(out.singular, n);
+    reserve_plane(out.beam_level, n);
+    // The largest planes first, so that the threads end together; filled
+    // within the room reserved, so no thread allocates.
     parallel_for(7, n >= (std::size_t(1) << 16) ? threads : 1, [&](std::size_t plane, unsigned) {
       switch (plane) {
       case 0:
-        return fill_plane(out.color, n, glm::vec3(s.background));
+        return out.color.assign(n, glm::vec3(s.background));
       case 1:
-        return fill_plane(out.depth, n, std::numeric_limits<double>::infinity());
+        return out.depth.assign(n, std::numeric_limits<double>::infinity());
       case 2:
-        return fill_plane(out.cost, n, 0.0f);
+        return out.cost.assign(n, 0.0f);
       case 3:
-        return fill_plane(out.instructions, n, 0.0f);
+        return out.instructions.assign(n, 0.0f);
       case 4:
-        return fill_plane(out.status, n, pixel_status::miss);
+        return out.status.assign(n, pixel_status::miss);
       case 5:
-        return fill_plane(out.singular, n, std::uint8_t(0));
+        return out.singular.assign(n, std::uint8_t(0));
       default:
-        return fill_plane(out.beam_level, n, std::uint8_t(0));
+        return out.beam_level.assign(n, std::uint8_t(0));
       }
     });
   } catch (const std::bad_alloc&) {
