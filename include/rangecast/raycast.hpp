@@ -40,10 +40,6 @@
 
 #include <glm/glm.hpp>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "affine.hpp"
 #include "detail/beam.hpp"
 #include "detail/parallel.hpp"
@@ -521,27 +517,6 @@ inline void check(const scene& s) {
   }
 }
 
-/// Room for n values in v, on the calling thread (so that a frame's memory
-/// comes from one allocator arena). On Linux a plane of 4 MiB or more is
-/// advised to be backed by huge pages (where the system's transparent huge
-/// pages are "madvise", as Debian's are): its first touch then takes a page
-/// fault per 2 MiB instead of per 4 KiB, and those faults were most of a
-/// 2048 x 2048 frame's serial set-up (a 512 x 512 frame's planes are below
-/// the size).
-template <class T>
-void reserve_plane(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t page = 4096;
-  const auto start = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t lo = (start + page - 1) & ~(page - 1),
-                       hi = (start + n * sizeof(T)) & ~(page - 1);
-  // Advice only: where it is refused, the pages are small ones.
-  if (n * sizeof(T) >= (std::size_t(4) << 20) && hi > lo)
-    (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#endif
-}
-
 /// A frame of n pixels, every pixel a miss, its planes filled on up to
 /// `threads` threads (their first touch is the system zeroing each page: a
 /// quarter of a 2048 x 2048 render on one thread, by perf); says how much
@@ -552,15 +527,17 @@ inline frame blank_frame(const scene& s, int width, int height, unsigned threads
   out.height = height;
   const std::size_t n = std::size_t(width) * std::size_t(height);
   try {
-    reserve_plane(out.color, n);
-    reserve_plane(out.depth, n);
-    reserve_plane(out.cost, n);
-    reserve_plane(out.instructions, n);
-    reserve_plane(out.status, n);
-    reserve_plane(out.singular, n);
-    reserve_plane(out.beam_level, n);
-    // The largest planes first, so that the threads end together; filled
-    // within the room reserved, so no thread allocates.
+    // Reserved here, so that a frame's memory comes from one allocator
+    // arena (the render's peak stays what --dry-run estimates), then filled
+    // within that room, the largest planes first so that the threads end
+    // together.
+    out.color.reserve(n);
+    out.depth.reserve(n);
+    out.cost.reserve(n);
+    out.instructions.reserve(n);
+    out.status.reserve(n);
+    out.singular.reserve(n);
+    out.beam_level.reserve(n);
     parallel_for(7, n >= (std::size_t(1) << 16) ? threads : 1, [&](std::size_t plane, unsigned) {
       switch (plane) {
       case 0:
