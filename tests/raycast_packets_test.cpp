@@ -14,6 +14,8 @@
 
 #include <rangecast/expression.hpp>
 
+#include <cstring>
+#include <limits>
 #include <string>
 
 namespace {
@@ -91,4 +93,80 @@ TEST_CASE("packets render the frame of one pixel at a time: random quadrics, qua
       check_tape(parse(text), s, o);
     }
   }
+}
+
+TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own",
+          "[raycast][packets]") {
+  bool& avx2 = detail::avx2_dispatch();
+  const bool cpu = avx2;
+  if (!cpu) WARN("no AVX2 copy runs here (not x86-64, built for AVX2, or the CPU lacks it)");
+  render_options o;
+  o.width = 37;
+  o.height = 29;
+  o.threads = 2;
+  for (const std::string_view name : {"sphere", "mitchell", "steiner"})
+    for (const ray_domain domain : {ray_domain::box, ray_domain::far_plane}) {
+      INFO(name << (domain == ray_domain::box ? ", box" : ", far"));
+      o.domain = domain;
+      avx2 = cpu;
+      const frame a = examples::render_catalog(name, o);
+      avx2 = false;
+      const frame b = examples::render_catalog(name, o);
+      avx2 = cpu;
+      CHECK(a.totals.hits > 0);
+      check_same_frame(a, b);
+    }
+}
+
+TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edges",
+          "[raycast][packets]") {
+  // Gradients a pixel can meet: ordinary, facing away from the viewer,
+  // vanishing, tiny (a length that underflows), huge (overflows), infinite,
+  // NaN; directions along the light and against it.
+  const double inf = std::numeric_limits<double>::infinity(),
+               nan = std::numeric_limits<double>::quiet_NaN();
+  const glm::dvec3 gradients[] = {{0.3, -1.2, 0.8}, {0, 0, 0},     {1e-200, 0, 0},
+                                  {1e300, 1e300, 0}, {inf, 0, 1},  {nan, 1, 0},
+                                  {-2, 0.5, 0.1},    {0, 0, -1e-3}, {5, 5, 5}};
+  scene s;
+  const glm::dvec3 light = glm::normalize(s.sun.direction);
+  const glm::dvec3 dirs[] = {glm::normalize(glm::dvec3(0.2, 0.9, -0.4)), -light, light,
+                             glm::normalize(glm::dvec3(-1, 0.1, 0.3))};
+  bool& avx2 = detail::avx2_dispatch();
+  const bool cpu = avx2;
+  std::size_t lane = 0, lanes_checked = 0, singular = 0;
+  detail::hit_lanes l{};
+  glm::dvec3 g_of[detail::ray_lanes], d_of[detail::ray_lanes];
+  const auto run = [&] {
+    for (const bool copy : {cpu, false}) {
+      avx2 = copy;
+      detail::hit_lanes out = l;
+      detail::shade_lanes(s.color, light, out);
+      for (std::size_t k = 0; k < lane; ++k) {
+        const auto normal = unit_normal(g_of[k]);
+        const glm::vec3 expect(shade(s, light, normal.value_or(-d_of[k]), d_of[k]));
+        const glm::vec3 got(out.color[0][k], out.color[1][k], out.color[2][k]);
+        CHECK(std::memcmp(&expect, &got, sizeof got) == 0);
+        CHECK(out.singular[k] == !normal);
+        singular += !normal;
+        ++lanes_checked;
+      }
+    }
+    avx2 = cpu;
+    lane = 0;
+  };
+  for (const glm::dvec3& g : gradients)
+    for (const glm::dvec3& d : dirs) {
+      for (int a = 0; a < 3; ++a) {
+        l.g[a][lane] = g[a];
+        l.dir[a][lane] = d[a];
+      }
+      g_of[lane] = g;
+      d_of[lane] = d;
+      if (++lane == std::size_t(detail::ray_lanes)) run();
+    }
+  run();
+  CHECK(lanes_checked == 2 * std::size(gradients) * std::size(dirs));
+  // Singular: the vanishing, underflowing, overflowing, infinite and NaN gradients.
+  CHECK(singular == 2 * 5 * std::size(dirs));
 }

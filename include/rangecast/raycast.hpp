@@ -191,9 +191,10 @@ struct render_options {
   /// everywhere, for comparison.
   bool shrink_tapes = true;
   /// Packets: the pixel stage computes several pixels per step where their
-  /// work is alike (the rays of a tile row, the normals of a tape's hits),
-  /// the same frame bit for bit; false does one pixel at a time, the
-  /// reference the tests compare against.
+  /// work is alike (the rays of a tile row, the hits' normals and shading,
+  /// in SIMD lanes: AVX2's where the CPU has it), the same frame bit for
+  /// bit; false does one pixel at a time, the reference the tests compare
+  /// against.
   bool packets = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
@@ -417,23 +418,30 @@ concept implicit_surface =
     std::invocable<const H&, double, double, double> &&
     std::invocable<const H&, const gradient_t&, const gradient_t&, const gradient_t&>;
 
-/// The unit normal from h's value and gradient at a point (f, by dual
-/// numbers); nullopt where the gradient vanishes or is not finite.
-inline std::optional<glm::dvec3> unit_normal(const gradient_t& f) noexcept {
-  const glm::dvec3 g(f.partial(0), f.partial(1), f.partial(2));
+/// The unit normal along the gradient g; nullopt where it vanishes or is
+/// not finite.
+inline std::optional<glm::dvec3> unit_normal(const glm::dvec3& g) noexcept {
   const double length = glm::length(g);
   if (!(length > 0 && length < std::numeric_limits<double>::infinity())) return std::nullopt;
   return g / length;
 }
+/// The same from h's value and gradient at a point, by dual numbers.
+inline std::optional<glm::dvec3> unit_normal(const gradient_t& f) noexcept {
+  return unit_normal(glm::dvec3(f.partial(0), f.partial(1), f.partial(2)));
+}
 
-/// The unit normal of h at p, from the gradient by dual numbers (three
-/// partials, one evaluation); nullopt where the gradient vanishes or is not
-/// finite (singular points, Steiner's axes). Out of line: one copy per
-/// surface, whichever number types render it.
+/// h and its gradient at p by dual numbers (three partials, one
+/// evaluation). Out of line: one copy per surface, whichever number types
+/// render it.
 template <class H>
-RANGECAST_NOINLINE std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
-  return unit_normal(
-      h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2)));
+RANGECAST_NOINLINE gradient_t surface_gradient(const H& h, const glm::dvec3& p) {
+  return h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2));
+}
+/// The unit normal of h at p, from its gradient; nullopt where the gradient
+/// vanishes or is not finite (singular points, Steiner's axes).
+template <class H>
+std::optional<glm::dvec3> surface_normal(const H& h, const glm::dvec3& p) {
+  return unit_normal(surface_gradient(h, p));
 }
 
 /// Two-sided Blinn-Phong towards `to_light`, a unit vector: the normal is
@@ -639,7 +647,7 @@ public:
   /// `shared`: what the tile pass spent on the pixel, in inclusions and
   /// instructions (0 without beams); `counter`: the instructions its thread
   /// has run (tape_pieces), or null. With `defer_shading`, a hit's normal
-  /// and colour wait for shade() (normals in packets: normal_packets).
+  /// and colour wait to be computed with other pixels' (shading_lanes).
   pixel_search(const frame_job& job, std::size_t k, const glm::dvec3& origin, const glm::dvec3& dir,
                double shared, double shared_instructions, const std::size_t* counter,
                bool defer_shading = false) noexcept
@@ -670,19 +678,25 @@ public:
   /// with every t before it proven to hold none: the pixel's hit, at the
   /// midpoint, as the search's proven roots are.
   void proven(const H& h, double lo, double hi) {
-    searched_ = hi;
     record_hit(h, std::midpoint(lo, hi), root_status::verified);
   }
-  /// The hit waits for its normal (defer_shading).
+  /// The hit waits for its colour (defer_shading).
   bool unshaded() const noexcept { return unshaded_; }
   const glm::dvec3& hit() const noexcept { return hit_; }
-  /// Draws the hit with this normal, which cost `instructions`.
-  void shade(const std::optional<glm::dvec3>& normal, std::size_t instructions = 0) {
+  const glm::dvec3& dir() const noexcept { return dir_; }
+  /// The pixel's place in the frame's planes.
+  std::size_t pixel() const noexcept { return k_; }
+  /// Draws the hit with this normal.
+  void shade(const std::optional<glm::dvec3>& normal) {
     unshaded_ = false;
-    instructions_ += instructions;
     job_.out.singular[k_] = !normal;
     job_.out.color[k_] =
         glm::vec3(rangecast::shade(job_.s, job_.to_light, normal.value_or(-dir_), dir_));
+  }
+  /// The deferred hit was drawn (shading_lanes); its normal cost `instructions`.
+  void shaded(std::size_t instructions) noexcept {
+    unshaded_ = false;
+    instructions_ += instructions;
   }
   void share(double cost, double instructions) noexcept {
     shared_ += cost;
@@ -719,40 +733,6 @@ private:
   double searched_ = -std::numeric_limits<double>::infinity();
   bool pending_ = true, defer_shading_, unshaded_ = false;
 };
-
-/// The normals of the hits `searches` found but have not shaded, computed
-/// lanes at a time: the tape h runs each instruction once for a packet of
-/// hit points in dual numbers, each lane the bits of surface_normal's own
-/// evaluation (packet.hpp). Each pixel's instructions, and h's count, as
-/// one evaluation per hit.
-template <class Search>
-void normal_packets(const tape_ref& h, std::span<Search> searches) {
-  constexpr std::size_t lanes = 8;
-  using P = packet<gradient_t, lanes>;
-  std::array<Search*, lanes> batch{};
-  std::size_t n = 0;
-  const auto flush = [&] {
-    P x, y, z;
-    for (std::size_t k = 0; k < lanes; ++k) {
-      const glm::dvec3& p = batch[k < n ? k : 0]->hit(); // spare lanes repeat the first
-      x[k] = gradient_t::variable(p.x, 0);
-      y[k] = gradient_t::variable(p.y, 1);
-      z[k] = gradient_t::variable(p.z, 2);
-    }
-    const P f = (*h.code)(x, y, z);
-    const std::size_t cost = h.code->operations();
-    if (h.pieces) h.pieces->instructions += cost * n;
-    for (std::size_t k = 0; k < n; ++k)
-      batch[k]->shade(unit_normal(f[k]), cost);
-    n = 0;
-  };
-  for (Search& p : searches)
-    if (p.unshaded()) {
-      batch[n++] = &p;
-      if (n == lanes) flush();
-    }
-  if (n) flush();
-}
 
 /// The ray's search domain: its overlap with the box, or the paper's [0, T].
 /// False, and t0 and t1 untouched, when there is none.
@@ -906,6 +886,18 @@ inline void beam_rays_of(const frame_job& job, const pixel_tile& t, const double
 /// The pixels beam_rays_in_lanes computes together.
 inline constexpr int ray_lanes = 16;
 
+/// std::sqrt of each of ray_lanes lanes, the same bits, two per instruction:
+/// std::sqrt may set errno, which keeps GCC from making its loops SIMD.
+RANGECAST_INLINE void sqrt_in_lanes(double* x) noexcept {
+#if defined(__SSE2__)
+  for (int k = 0; k < ray_lanes; k += 2)
+    _mm_storeu_pd(x + k, _mm_sqrt_pd(_mm_loadu_pd(x + k)));
+#else
+  for (int k = 0; k < ray_lanes; ++k)
+    x[k] = std::sqrt(x[k]);
+#endif
+}
+
 /// The same rays, bit for bit, computed a row of up to ray_lanes pixels at
 /// a time, each step over all of them: image_plane::direction and clip()
 /// spelled out per axis in the same operations, in loops without a chain
@@ -914,8 +906,8 @@ inline constexpr int ray_lanes = 16;
 /// time waits for each in turn. Every loop runs all ray_lanes lanes (a
 /// fixed count, which GCC makes SIMD), so `us` must hold ray_lanes entries
 /// past the tile's last column; only the tile's own rays are kept.
-inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
-                               const double* vs, std::vector<beam_ray>& rays) {
+RANGECAST_INLINE void beam_rays_kernel(const frame_job& job, const pixel_tile& t, const double* us,
+                                       const double* vs, std::vector<beam_ray>& rays) {
   rays.clear(); // then row-major, as pixel_tile::index counts
   const image_plane& plane = job.plane;
   const bool in_box = job.o.domain == ray_domain::box;
@@ -931,7 +923,10 @@ inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
           w[axis][k] = (plane.forward[axis] + us[i0 + k] * plane.right[axis]) + v * plane.up[axis];
       double scale[ray_lanes];
       for (int k = 0; k < ray_lanes; ++k)
-        scale[k] = 1.0 / std::sqrt((w[0][k] * w[0][k] + w[1][k] * w[1][k]) + w[2][k] * w[2][k]);
+        scale[k] = (w[0][k] * w[0][k] + w[1][k] * w[1][k]) + w[2][k] * w[2][k];
+      sqrt_in_lanes(scale);
+      for (int k = 0; k < ray_lanes; ++k)
+        scale[k] = 1.0 / scale[k];
       for (int axis = 0; axis < 3; ++axis)
         for (int k = 0; k < ray_lanes; ++k)
           w[axis][k] *= scale[k]; // now the direction
@@ -958,6 +953,164 @@ inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
       }
     }
 }
+#if RANGECAST_AVX2_DISPATCH
+RANGECAST_TARGET_AVX2 inline void beam_rays_avx2(const frame_job& job, const pixel_tile& t,
+                                                 const double* us, const double* vs,
+                                                 std::vector<beam_ray>& rays) {
+  beam_rays_kernel(job, t, us, vs, rays);
+}
+#endif
+inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
+                               const double* vs, std::vector<beam_ray>& rays) {
+#if RANGECAST_AVX2_DISPATCH
+  if (avx2_dispatch()) return beam_rays_avx2(job, t, us, vs, rays);
+#endif
+  beam_rays_kernel(job, t, us, vs, rays);
+}
+
+/// Up to ray_lanes hits, drawn together: each hit's gradient and ray
+/// direction in, its colour and singular flag out.
+struct hit_lanes {
+  double g[3][ray_lanes], dir[3][ray_lanes];
+  float color[3][ray_lanes];
+  bool singular[ray_lanes];
+};
+
+/// unit_normal and shade for every lane of l, bit for bit as one pixel at a
+/// time: their glm operations spelled out per component in the same order
+/// (dot: (x + y) + z; normalize: v * (1 / sqrt(dot)); max, min: glm's
+/// comparisons), each step over all lanes, so that the square roots and
+/// divisions of many pixels overlap and run two or four per instruction.
+RANGECAST_INLINE void shade_lanes_kernel(const glm::dvec3& base, const glm::dvec3& light,
+                                         hit_lanes& l) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double n[3][ray_lanes], length[ray_lanes], halfway[3][ray_lanes], scale[ray_lanes];
+  for (int k = 0; k < ray_lanes; ++k)
+    length[k] = (l.g[0][k] * l.g[0][k] + l.g[1][k] * l.g[1][k]) + l.g[2][k] * l.g[2][k];
+  sqrt_in_lanes(length);
+  for (int k = 0; k < ray_lanes; ++k)
+    l.singular[k] = !(length[k] > 0 && length[k] < inf); // unit_normal's nullopt
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < ray_lanes; ++k)
+      n[a][k] = l.singular[k] ? -l.dir[a][k] : l.g[a][k] / length[k];
+  for (int k = 0; k < ray_lanes; ++k) { // turned towards the viewer
+    const bool away = (n[0][k] * l.dir[0][k] + n[1][k] * l.dir[1][k]) + n[2][k] * l.dir[2][k] > 0;
+    for (int a = 0; a < 3; ++a)
+      n[a][k] = away ? -n[a][k] : n[a][k];
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < ray_lanes; ++k)
+      halfway[a][k] = light[a] - l.dir[a][k];
+  for (int k = 0; k < ray_lanes; ++k)
+    scale[k] = (halfway[0][k] * halfway[0][k] + halfway[1][k] * halfway[1][k]) +
+               halfway[2][k] * halfway[2][k];
+  sqrt_in_lanes(scale);
+  for (int k = 0; k < ray_lanes; ++k)
+    scale[k] = 1.0 / scale[k];
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < ray_lanes; ++k)
+      halfway[a][k] *= scale[k];
+  for (int k = 0; k < ray_lanes; ++k) {
+    const double d = (n[0][k] * light[0] + n[1][k] * light[1]) + n[2][k] * light[2];
+    const double diffuse = 0.0 < d ? d : 0.0;
+    const double h = (n[0][k] * halfway[0][k] + n[1][k] * halfway[1][k]) + n[2][k] * halfway[2][k];
+    const double c = 0.0 < h ? h : 0.0;
+    double specular = c * c * c;
+    for (int s = 0; s < 4; ++s)
+      specular *= specular;
+    for (int a = 0; a < 3; ++a) {
+      const double x = base[a] * (0.18 + 0.82 * diffuse) + 0.35 * specular;
+      const double above = x < 0.0 ? 0.0 : x;
+      l.color[a][k] = float(1.0 < above ? 1.0 : above);
+    }
+  }
+}
+#if RANGECAST_AVX2_DISPATCH
+RANGECAST_TARGET_AVX2 inline void shade_lanes_avx2(const glm::dvec3& base,
+                                                   const glm::dvec3& light, hit_lanes& l) {
+  shade_lanes_kernel(base, light, l);
+}
+#endif
+inline void shade_lanes(const glm::dvec3& base, const glm::dvec3& light, hit_lanes& l) {
+#if RANGECAST_AVX2_DISPATCH
+  if (avx2_dispatch()) return shade_lanes_avx2(base, light, l);
+#endif
+  shade_lanes_kernel(base, light, l);
+}
+
+/// The hits of pixel searches that deferred their shading, drawn
+/// ray_lanes at a time (shade_lanes) from the gradients added.
+template <class Search>
+class shading_lanes {
+public:
+  explicit shading_lanes(const frame_job& job) noexcept : job_(job) {}
+  /// p's hit has gradient f, which cost `instructions`.
+  void add(Search& p, const gradient_t& f, std::size_t instructions) {
+    for (int a = 0; a < 3; ++a) {
+      lanes_.g[a][n_] = f.partial(std::size_t(a));
+      lanes_.dir[a][n_] = p.dir()[a];
+    }
+    hits_[n_] = &p;
+    instructions_[n_] = instructions;
+    if (++n_ == ray_lanes) flush();
+  }
+  /// Draws the hits added since the last flush.
+  void flush() {
+    if (n_ == 0) return;
+    for (int k = n_; k < ray_lanes; ++k) // spare lanes: a harmless direction, not read
+      for (int a = 0; a < 3; ++a)
+        lanes_.g[a][k] = lanes_.dir[a][k] = 1.0;
+    shade_lanes(job_.s.color, job_.to_light, lanes_);
+    for (int k = 0; k < n_; ++k) {
+      const std::size_t pixel = hits_[std::size_t(k)]->pixel();
+      job_.out.color[pixel] = glm::vec3(lanes_.color[0][k], lanes_.color[1][k], lanes_.color[2][k]);
+      job_.out.singular[pixel] = lanes_.singular[k];
+      hits_[std::size_t(k)]->shaded(instructions_[std::size_t(k)]);
+    }
+    n_ = 0;
+  }
+
+private:
+  const frame_job& job_;
+  hit_lanes lanes_;
+  std::array<Search*, ray_lanes> hits_{};
+  std::array<std::size_t, ray_lanes> instructions_{};
+  int n_ = 0;
+};
+
+/// The gradients at the hits `searches` found but have not shaded, computed
+/// lanes at a time and handed to `out`: the tape h runs each instruction
+/// once for a packet of hit points in dual numbers, each lane the bits of
+/// surface_gradient's own evaluation (packet.hpp). Each pixel's
+/// instructions, and h's count, as one evaluation per hit.
+template <class Search>
+void normal_packets(const tape_ref& h, std::span<Search> searches, shading_lanes<Search>& out) {
+  constexpr std::size_t lanes = 8;
+  using P = packet<gradient_t, lanes>;
+  std::array<Search*, lanes> batch{};
+  std::size_t n = 0;
+  const auto flush = [&] {
+    P x, y, z;
+    for (std::size_t k = 0; k < lanes; ++k) {
+      const glm::dvec3& p = batch[k < n ? k : 0]->hit(); // spare lanes repeat the first
+      x[k] = gradient_t::variable(p.x, 0);
+      y[k] = gradient_t::variable(p.y, 1);
+      z[k] = gradient_t::variable(p.z, 2);
+    }
+    const P f = (*h.code)(x, y, z);
+    const std::size_t cost = h.code->operations();
+    if (h.pieces) h.pieces->instructions += cost * n;
+    for (std::size_t k = 0; k < n; ++k)
+      out.add(*batch[k], f[k], cost);
+    n = 0;
+  };
+  for (Search& p : searches)
+    if (p.unshaded()) {
+      batch[n++] = &p;
+      if (n == lanes) flush();
+    }
+  if (n) flush();
+}
 
 /// What the tile pass hands its leaf tiles' pixels to (beam_pass::run):
 /// their searches, part by part.
@@ -970,15 +1123,25 @@ struct leaf_caster {
   root_stats& stats;
   std::size_t& tile_proven; ///< hits proven by the tile (proven_by_tile)
   const std::size_t* counter;
-  /// A tape's normals in packets (options.packets; false for any other H,
-  /// whose dual evaluation costs no dispatch: each search shades its hit).
-  bool normals_in_packets = false;
+  /// Hits drawn in lanes (options.packets; false: each search shades its
+  /// hit, the reference the packets are tested against).
+  bool shade_in_lanes = false;
 
   beam_ray& ray(int i, int j) const { return rays[top.index(i, j)]; }
-  /// The hits found since the last call drawn, their normals in packets.
+  /// The hits found since the last call drawn, ray_lanes at a time (a
+  /// tape's normals in packets too; a compiled surface's dual evaluation
+  /// costs no dispatch, so one at a time).
   void shade_hits(const H& h) {
-    if constexpr (std::same_as<H, tape_ref>)
-      if (normals_in_packets) normal_packets(h, std::span(searches));
+    if (!shade_in_lanes) return;
+    using Search = pixel_search<X, H>;
+    shading_lanes<Search> lanes(job);
+    if constexpr (std::same_as<H, tape_ref>) {
+      normal_packets(h, std::span(searches), lanes);
+    } else {
+      for (Search& p : searches)
+        if (p.unshaded()) lanes.add(p, surface_gradient(h, p.hit()), 0);
+    }
+    lanes.flush();
   }
   /// Each active pixel of t searches from its front to its reach.
   bool first(const pixel_tile& t, const H& h) {
@@ -989,7 +1152,7 @@ struct leaf_caster {
         const beam_ray& r = ray(i, j);
         if (!r.active()) continue;
         searches.emplace_back(job, job.index(i, j), job.plane.origin(i, j), r.dir, r.shared_cost,
-                              r.shared_instructions, counter, normals_in_packets);
+                              r.shared_instructions, counter, shade_in_lanes);
         const beam_ray::remainder rest = r.rest();
         if (rest.empty())
           searches.back().stop(); // the tile proved the whole ray empty
@@ -1099,7 +1262,7 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
                                     stats[worker],
                                     tile_proven[worker],
                                     counter_of(surface),
-                                    o.packets && std::same_as<H, tape_ref>};
+                                    o.packets};
         tile_evaluations[worker] += pass.run(top, rays, cast_leaf);
         for (int j = top.j0; j < top.j1; ++j)
           for (int i = top.i0; i < top.i1; ++i)

@@ -418,84 +418,6 @@ RANGECAST_INLINE void record_instruction(const tape_instruction& i, const X& a, 
   record.partial[i.out] = partial;
 }
 
-/// Instruction i on its operands (a, and s[i.b]), into out: one step of
-/// tape::run.
-template <class X, class Slots>
-RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slots& s) {
-  using S = tape_scalar_t<X>;
-  // One case per tape_op, each its own operation: alike on purpose.
-  switch (i.op) {
-  case tape_op::variable:
-    break;
-  case tape_op::constant:
-    out = X(S(i.c));
-    break;
-  case tape_op::add:
-    out = a + s[i.b];
-    break;
-  case tape_op::sub:
-    out = a - s[i.b];
-    break;
-  case tape_op::mul:
-    out = a * s[i.b];
-    break;
-  case tape_op::div:
-    out = a / s[i.b];
-    break;
-  case tape_op::add_c:
-    out = a + S(i.c);
-    break;
-  case tape_op::sub_c:
-    out = a - S(i.c);
-    break;
-  case tape_op::rsub_c:
-    out = S(i.c) - a;
-    break;
-  case tape_op::mul_c:
-    out = S(i.c) * a;
-    break;
-  case tape_op::div_c:
-    out = a / S(i.c);
-    break;
-  case tape_op::rdiv_c:
-    out = S(i.c) / a;
-    break;
-  case tape_op::neg:
-    out = -a;
-    break;
-  case tape_op::sqr:
-    out = sqr(a);
-    break;
-  case tape_op::pow:
-    out = pow(a, i.n);
-    break;
-  case tape_op::sqrt:
-    out = sqrt(a);
-    break;
-  case tape_op::exp:
-    out = exp(a);
-    break;
-  case tape_op::log:
-    out = log(a);
-    break;
-  case tape_op::sin:
-    out = sin(a);
-    break;
-  case tape_op::cos:
-    out = cos(a);
-    break;
-  case tape_op::abs:
-    out = abs(a);
-    break;
-  case tape_op::min:
-    out = min(a, s[i.b]);
-    break;
-  case tape_op::max:
-    out = max(a, s[i.b]);
-    break;
-  }
-}
-
 /// How many lanes each_lane computes before it stores them, as measured on
 /// Table 1's tapes: a double's in blocks of 128 bytes (8 SSE registers),
 /// which the compiler vectorizes without proving that out is no operand;
@@ -561,17 +483,52 @@ RANGECAST_INLINE void power_lanes(V* out, const V* a, int n) {
       out[k] = result[k];
 }
 
-/// The lanes of one instruction on packets, by the operands its operation
-/// has: the slot of b, the constant c and n are fetched only by the
-/// operations that read them, not for every instruction.
+/// One instruction on one number, by the operands its operation has (the
+/// slot of b, the constant c and n fetched only by the operations that read
+/// them): tape::run's step on anything but a packet.
+template <class X, class Slots>
+struct scalar_step {
+  using S = tape_scalar_t<X>;
+  static constexpr bool on_packets = false;
+  const tape_instruction& i;
+  X& out;
+  const X& a;
+  Slots& s;
+
+  RANGECAST_INLINE void constant() const { out = X(S(i.c)); }
+  template <class F>
+  RANGECAST_INLINE void unary(F f) const {
+    out = f(a);
+  }
+  template <class F>
+  RANGECAST_INLINE void binary(F f) const {
+    out = f(a, s[i.b]);
+  }
+  template <class F>
+  RANGECAST_INLINE void with_c(F f) const {
+    out = f(a, S(i.c));
+  }
+  RANGECAST_INLINE void power() const { out = pow(a, i.n); }
+};
+
+/// The same on packets: every lane as one V alone runs it, computed into
+/// out's slot (each_lane), and a double's pow by the packet's own squarings.
 template <class V, std::size_t N, class Slots>
 struct lane_step {
   using S = tape_scalar_t<V>;
+  static constexpr bool on_packets = true;
   const tape_instruction& i;
   V* out;
   const V* a;
   Slots& s;
 
+  lane_step(const tape_instruction& i, packet<V, N>& out, const packet<V, N>& a, Slots& s)
+      : i(i), out(&out[0]), a(&a[0]), s(s) {}
+  RANGECAST_INLINE void constant() const {
+    const V c(S(i.c));
+    for (std::size_t k = 0; k < N; ++k)
+      out[k] = c;
+  }
   template <class F>
   RANGECAST_INLINE void unary(F f) const {
     each_lane<N>(out, [&](std::size_t k) { return f(a[k]); });
@@ -586,6 +543,21 @@ struct lane_step {
     const S c = S(i.c);
     unary([&](const V& u) { return f(u, c); });
   }
+  RANGECAST_INLINE void power() const {
+    if constexpr (std::floating_point<V>)
+      power_lanes<N>(out, a, i.n);
+    else
+      unary([n = i.n](const V& u) { return pow(u, n); });
+  }
+};
+
+template <class X, class Slots>
+struct step_for {
+  using type = scalar_step<X, Slots>;
+};
+template <class V, std::size_t N, class Slots>
+struct step_for<packet<V, N>, Slots> {
+  using type = lane_step<V, N, Slots>;
 };
 
 /// Past every tape_op's case: where the compiler can be told so, the
@@ -599,87 +571,84 @@ struct lane_step {
 #endif
 }
 
-/// Instruction i on packets: each lane as X alone runs it (execute), and for
-/// a double's pow the packet's own squarings, on all lanes at once.
-template <class V, std::size_t N, class Slots>
-RANGECAST_INLINE void execute(const tape_instruction& i, packet<V, N>& out, const packet<V, N>& a,
-                              Slots& s) {
-  const lane_step<V, N, Slots> l{i, &out[0], &a[0], s};
-  // One case per tape_op, each its own operation: alike on purpose.
+/// Instruction i on its operands (a, and s[i.b]), into out: one step of
+/// tape::run, on numbers or packets of them (step_for).
+template <class X, class Slots>
+RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slots& s) {
+  using Step = typename step_for<X, Slots>::type;
+  const Step l{i, out, a, s};
   switch (i.op) {
   case tape_op::variable:
     break;
   case tape_op::constant:
-    out = packet<V, N>(V(tape_scalar_t<V>(i.c)));
+    l.constant();
     break;
   case tape_op::add:
-    l.binary([](const V& u, const V& v) { return u + v; });
+    l.binary([](const auto& u, const auto& v) { return u + v; });
     break;
   case tape_op::sub:
-    l.binary([](const V& u, const V& v) { return u - v; });
+    l.binary([](const auto& u, const auto& v) { return u - v; });
     break;
   case tape_op::mul:
-    l.binary([](const V& u, const V& v) { return u * v; });
+    l.binary([](const auto& u, const auto& v) { return u * v; });
     break;
   case tape_op::div:
-    l.binary([](const V& u, const V& v) { return u / v; });
+    l.binary([](const auto& u, const auto& v) { return u / v; });
     break;
   case tape_op::add_c:
-    l.with_c([](const V& u, auto c) { return u + c; });
+    l.with_c([](const auto& u, auto c) { return u + c; });
     break;
   case tape_op::sub_c:
-    l.with_c([](const V& u, auto c) { return u - c; });
+    l.with_c([](const auto& u, auto c) { return u - c; });
     break;
   case tape_op::rsub_c:
-    l.with_c([](const V& u, auto c) { return c - u; });
+    l.with_c([](const auto& u, auto c) { return c - u; });
     break;
   case tape_op::mul_c:
-    l.with_c([](const V& u, auto c) { return c * u; });
+    l.with_c([](const auto& u, auto c) { return c * u; });
     break;
   case tape_op::div_c:
-    l.with_c([](const V& u, auto c) { return u / c; });
+    l.with_c([](const auto& u, auto c) { return u / c; });
     break;
   case tape_op::rdiv_c:
-    l.with_c([](const V& u, auto c) { return c / u; });
+    l.with_c([](const auto& u, auto c) { return c / u; });
     break;
   case tape_op::neg:
-    l.unary([](const V& u) { return -u; });
+    l.unary([](const auto& u) { return -u; });
     break;
   case tape_op::sqr:
-    l.unary([](const V& u) { return sqr(u); });
+    l.unary([](const auto& u) { return sqr(u); });
     break;
   case tape_op::pow:
-    if constexpr (std::floating_point<V>)
-      power_lanes<N>(l.out, l.a, i.n);
-    else
-      l.unary([n = i.n](const V& u) { return pow(u, n); });
+    l.power();
     break;
   case tape_op::sqrt:
-    l.unary([](const V& u) { return sqrt(u); });
+    l.unary([](const auto& u) { return sqrt(u); });
     break;
   case tape_op::exp:
-    l.unary([](const V& u) { return exp(u); });
+    l.unary([](const auto& u) { return exp(u); });
     break;
   case tape_op::log:
-    l.unary([](const V& u) { return log(u); });
+    l.unary([](const auto& u) { return log(u); });
     break;
   case tape_op::sin:
-    l.unary([](const V& u) { return sin(u); });
+    l.unary([](const auto& u) { return sin(u); });
     break;
   case tape_op::cos:
-    l.unary([](const V& u) { return cos(u); });
+    l.unary([](const auto& u) { return cos(u); });
     break;
   case tape_op::abs:
-    l.unary([](const V& u) { return abs(u); });
+    l.unary([](const auto& u) { return abs(u); });
     break;
   case tape_op::min:
-    l.binary([](const V& u, const V& v) { return min(u, v); });
+    l.binary([](const auto& u, const auto& v) { return min(u, v); });
     break;
   case tape_op::max:
-    l.binary([](const V& u, const V& v) { return max(u, v); });
+    l.binary([](const auto& u, const auto& v) { return max(u, v); });
     break;
   default:
-    no_other_op();
+    // On one number, the case's bound check measured faster kept.
+    if constexpr (Step::on_packets) no_other_op();
   }
 }
 

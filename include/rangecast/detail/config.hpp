@@ -41,7 +41,34 @@
 #define RANGECAST_INLINE inline __attribute__((always_inline))
 #endif
 
+// A few fixed-lane loops (the pixel stage's rays and shading) are compiled
+// twice on x86-64, for the build's flags and for AVX2, and run the AVX2
+// copy where the CPU has it (detail::avx2_dispatch): the default build, for
+// any x86-64, then gets four doubles per instruction instead of SSE2's two.
+// AVX2 without FMA: both copies round every operation alike, bit for bit.
+// Not where the build already targets AVX2, nor with RANGECAST_NO_DISPATCH
+// defined (in every translation unit alike: the copies are inline).
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(__AVX2__) &&      \
+    !defined(RANGECAST_NO_DISPATCH)
+#define RANGECAST_AVX2_DISPATCH 1
+#define RANGECAST_TARGET_AVX2 __attribute__((target("avx2")))
+#else
+#define RANGECAST_AVX2_DISPATCH 0
+#endif
+
 namespace rangecast::detail {
+
+/// Whether the dispatched loops run their AVX2 copy: where the CPU has
+/// AVX2 (asked once). Tests turn it off, between renders, to check the
+/// other copy against it; nothing else writes it.
+inline bool& avx2_dispatch() noexcept {
+#if RANGECAST_AVX2_DISPATCH
+  static bool on = __builtin_cpu_supports("avx2");
+#else
+  static bool on = false;
+#endif
+  return on;
+}
 
 /// How many inclusions on this thread dropped part of an operand's range
 /// because the function has no real value there (sqrt below 0). The result
