@@ -1,7 +1,9 @@
 // bench/pixels: what the pixel stage costs. For Sphere, Torus and Mitchell
 // at image sides 256 to 2048 (2 threads by default), interleaved round by
 // round: the defaults' render, the same with one pixel at a time (packets
-// off: the frame is the same, bit for bit), and the floor a per-pixel renderer cannot go
+// off: the frame is the same, bit for bit), the defaults without the pixel
+// stage's AVX2 copies where the CPU has them (the same frame: SSE2's two
+// lanes an instruction instead of four), and the floor a per-pixel renderer cannot go
 // under, one plain double evaluation of h per pixel with the ray set up
 // (direction, box overlap) and a depth written; their ratio, and how each
 // grows with the pixel count. With --peer, Fidget renders the same surface
@@ -56,8 +58,9 @@ struct cell {
   std::string surface, title;
   int size;
   double defaults_ms, scalar_ms, floor_ms;
+  std::optional<double> without_avx2_ms; ///< none where no AVX2 copy runs
   std::optional<double> peer_ms;
-  std::size_t differing; ///< pixels whose depth, colour or status the packets changed
+  std::size_t differing; ///< pixels whose depth, colour or status the packets or AVX2 changed
   double tile_proven;    ///< the share of hits the tiles proved (beam_ray::root_in_band)
 };
 
@@ -97,12 +100,14 @@ int main(int argc, char** argv) {
   if (smoke) sizes = {16, 32}, reps = 1;
 
   bench::print_machine(threads);
+  const bool avx2 = detail::avx2_dispatch();
+  if (!avx2) std::cerr << "pixels: no AVX2 copy runs here (not x86-64, built for AVX2, or the CPU lacks it)\n";
   std::vector<cell> cells;
   const auto measure = [&](auto surface) {
     const scene view = surface.view();
     for (const int size : sizes) {
       std::cerr << "pixels: " << surface.title << ' ' << size << "...\n";
-      std::vector<double> rendered, scalar, floors, peers, depths;
+      std::vector<double> rendered, scalar, without_avx2, floors, peers, depths;
       std::size_t differing = 0;
       double tile_proven = 0;
       render_options o;
@@ -113,15 +118,22 @@ int main(int argc, char** argv) {
       for (int round = -1; round < reps; ++round) { // round -1: the warm-up
         const frame f = examples::render_catalog(surface.name, o);
         const frame g = examples::render_catalog(surface.name, one_at_a_time);
+        std::optional<frame> sse2;
+        if (avx2) {
+          detail::avx2_dispatch() = false;
+          sse2 = examples::render_catalog(surface.name, o);
+          detail::avx2_dispatch() = true;
+        }
         const double floor = floor_ms(surface, view, size, threads, depths);
         if (round < 0) {
-          differing = differing_pixels(f, g);
+          differing = differing_pixels(f, g) + (sse2 ? differing_pixels(f, *sse2) : 0);
           tile_proven =
               f.totals.hits ? double(f.totals.tile_proven_hits) / double(f.totals.hits) : 0;
           continue;
         }
         rendered.push_back(f.totals.seconds * 1e3);
         scalar.push_back(g.totals.seconds * 1e3);
+        if (sse2) without_avx2.push_back(sse2->totals.seconds * 1e3);
         floors.push_back(floor);
         if (!peer.empty())
           if (const auto t = bench::run_peer(peer, std::string(surface.name), size, threads))
@@ -129,6 +141,8 @@ int main(int argc, char** argv) {
       }
       cells.push_back({std::string(surface.name), std::string(surface.title), size,
                        bench::median(rendered), bench::median(scalar), bench::median(floors),
+                       without_avx2.empty() ? std::nullopt
+                                            : std::optional(bench::median(without_avx2)),
                        peers.empty() ? std::nullopt : std::optional(bench::median(peers)),
                        differing, tile_proven});
     }
@@ -142,13 +156,13 @@ int main(int argc, char** argv) {
   md << "`bench/pixels`: " << threads << " threads, medians of " << reps
      << " rounds after one warm-up, interleaved; the floor is one double evaluation of h per "
         "pixel with its ray set up; one pixel at a time: the defaults without packets (the same "
-        "frame); hits proven by tiles: the hits a leaf tile's form proved, with no search of "
+        "frame); AVX2's speed-up: the defaults over the same without the pixel stage's AVX2 "
+        "copies (the same frame; — where none runs); hits proven by tiles: the hits a leaf tile's form proved, with no search of "
         "their own.\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up "
-        "| "
-        "floor ms | defaults / floor | time / time at "
+        "| AVX2's speed-up | floor ms | defaults / floor | time / time at "
      << sizes.front() << " | hits proven by tiles |"
      << (peer.empty() ? "" : " Fidget ms | Fidget / defaults |")
-     << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+     << " pixels that differ |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
      << (peer.empty() ? "" : "---:|---:|") << '\n';
   double first = 0;
   for (const cell& c : cells) {
@@ -157,7 +171,9 @@ int main(int argc, char** argv) {
        << format(c.defaults_ms >= 100 ? "%.0f" : "%.2f", c.defaults_ms) << " | "
        << format(c.scalar_ms >= 100 ? "%.0f" : "%.2f", c.scalar_ms) << " | "
        << format("%.2fx", c.scalar_ms / c.defaults_ms) << " | "
-       << format(c.floor_ms >= 100 ? "%.0f" : "%.2f", c.floor_ms) << " | "
+       << (c.without_avx2_ms ? format("%.2fx", *c.without_avx2_ms / c.defaults_ms)
+                             : std::string("—"))
+       << " | " << format(c.floor_ms >= 100 ? "%.0f" : "%.2f", c.floor_ms) << " | "
        << format("%.1fx", c.defaults_ms / c.floor_ms) << " | "
        << format("%.1fx", c.defaults_ms / first) << " | " << format("%.0f%%", 100 * c.tile_proven)
        << " |";
@@ -181,7 +197,8 @@ int main(int argc, char** argv) {
   for (const cell& c : cells)
     if (c.differing) {
       std::cerr << "pixels: " << c.title << " at " << c.size << ": " << c.differing
-                << " pixels differ between packets and one pixel at a time\n";
+                << " pixels differ between packets and one pixel at a time, or with AVX2 and "
+                   "without\n";
       return 3;
     }
 }

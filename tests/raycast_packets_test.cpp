@@ -1,11 +1,13 @@
 // Tests for the packets of raycast.hpp (render_options::packets): the pixel
-// stage computing several pixels per step (a tile row's rays, a tape's
-// normals) renders the frame of one pixel at a time, bit for bit, in every
-// plane and total: on every Table 1 surface, compiled (the renderer's own
-// ray casters, rangecast_catalog) and parsed, in IA, AA and reduced AA, in
-// both ray domains; on random quadrics, quartics and CSG models (their
-// tapes shrinking or not); at image sizes that leave partial tiles and
-// partial packets. One pixel at a time is the reference.
+// stage computing several pixels per step (a tile row's rays, the hits'
+// normals and shading) renders the frame of one pixel at a time, bit for
+// bit, in every plane and total: on every Table 1 surface, compiled (the
+// renderer's own ray casters, rangecast_catalog) and parsed, in IA, AA and
+// reduced AA, in both ray domains and both views; on random quadrics,
+// quartics and CSG models (their tapes shrinking or not); at image sizes
+// that leave partial tiles and partial packets; with the AVX2 copies and
+// without; and the shading lanes at the gradients' edges. One pixel at a
+// time is the reference.
 #include "catch.hpp"
 
 #include "catalog_render.hpp"
@@ -95,7 +97,7 @@ TEST_CASE("packets render the frame of one pixel at a time: random quadrics, qua
   }
 }
 
-TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own",
+TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own, in both views",
           "[raycast][packets]") {
   bool& avx2 = detail::avx2_dispatch();
   const bool cpu = avx2;
@@ -104,18 +106,27 @@ TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own",
   o.width = 37;
   o.height = 29;
   o.threads = 2;
-  for (const std::string_view name : {"sphere", "mitchell", "steiner"})
-    for (const ray_domain domain : {ray_domain::box, ray_domain::far_plane}) {
-      INFO(name << (domain == ray_domain::box ? ", box" : ", far"));
-      o.domain = domain;
-      avx2 = cpu;
-      const frame a = examples::render_catalog(name, o);
-      avx2 = false;
-      const frame b = examples::render_catalog(name, o);
-      avx2 = cpu;
-      CHECK(a.totals.hits > 0);
-      check_same_frame(a, b);
-    }
+  surfaces::for_each([&](auto surface) {
+    for (const bool ortho : {false, true})
+      for (const ray_domain domain : {ray_domain::box, ray_domain::far_plane}) {
+        INFO(surface.name << (ortho ? ", orthographic" : "")
+                          << (domain == ray_domain::box ? ", box" : ", far"));
+        scene view = surface.view();
+        if (ortho) view.view.ortho_height = 1.2 * glm::length(view.bounds.hi - view.bounds.lo);
+        o.domain = domain;
+        avx2 = cpu;
+        const frame a = examples::render_catalog(surface.name, o, view);
+        avx2 = false;
+        const frame b = examples::render_catalog(surface.name, o, view);
+        o.packets = false; // and one pixel at a time, the reference
+        const frame c = examples::render_catalog(surface.name, o, view);
+        o.packets = true;
+        avx2 = cpu;
+        CHECK(a.totals.hits > 0);
+        check_same_frame(a, b);
+        check_same_frame(a, c);
+      }
+  });
 }
 
 TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edges",

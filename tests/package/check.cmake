@@ -6,7 +6,8 @@
 #    add_subdirectory, consumers build and run: one that uses only the number
 #    types on a machine without GLM, one that renders; add_subdirectory
 #    without GLM refuses the one that renders, saying why;
-# 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason;
+# 3. the headers refuse -ffast-math and -ffinite-math-only, with the reason,
+#    and RANGECAST_NO_DISPATCH leaves no AVX2 copy;
 # 4. a callable of the wrong shape is refused at the call, in one error.
 set(work ${BUILD_DIR}/package-check)
 file(REMOVE_RECURSE ${work})
@@ -73,6 +74,17 @@ foreach(flag -ffast-math -Ofast -ffinite-math-only -freciprocal-math -fno-signed
   endif()
 endforeach()
 message(STATUS "fast-math refused: ok")
+
+# RANGECAST_NO_DISPATCH leaves no AVX2 copy to run.
+file(WRITE ${work}/dispatch.cpp [=[
+#include <rangecast/interval.hpp>
+static_assert(!RANGECAST_AVX2_DISPATCH, "RANGECAST_NO_DISPATCH left the AVX2 copies in");
+int main() { return rangecast::detail::avx2_dispatch() ? 1 : 0; }
+]=])
+run(${CXX} -std=c++20 -DRANGECAST_NO_DISPATCH -I${SOURCE_DIR}/include ${work}/dispatch.cpp
+  -o ${work}/dispatch)
+run(${work}/dispatch)
+message(STATUS "RANGECAST_NO_DISPATCH: ok")
 
 # 4. A callable of the wrong shape: one error, the library's sentence.
 file(WRITE ${work}/shape.cpp [=[
