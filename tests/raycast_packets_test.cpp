@@ -42,6 +42,21 @@ void check_tape(const expression& h, const scene& s, render_options o) {
   }
 }
 
+/// Runs the dispatched loops' AVX2 copy or not while it lives, and puts
+/// back the CPU's answer, also when a check throws.
+class dispatch_to {
+public:
+  explicit dispatch_to(bool avx2) : saved_(detail::avx2_dispatch()) {
+    detail::avx2_dispatch() = avx2;
+  }
+  ~dispatch_to() { detail::avx2_dispatch() = saved_; }
+  dispatch_to(const dispatch_to&) = delete;
+  dispatch_to& operator=(const dispatch_to&) = delete;
+
+private:
+  bool saved_;
+};
+
 scene unit_view() {
   scene s;
   s.bounds = {glm::dvec3(-1.0), glm::dvec3(1.0)};
@@ -99,8 +114,7 @@ TEST_CASE("packets render the frame of one pixel at a time: random quadrics, qua
 
 TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own, in both views",
           "[raycast][packets]") {
-  bool& avx2 = detail::avx2_dispatch();
-  const bool cpu = avx2;
+  const bool cpu = detail::avx2_dispatch();
   if (!cpu) WARN("no AVX2 copy runs here (not x86-64, built for AVX2, or the CPU lacks it)");
   render_options o;
   o.width = 37;
@@ -114,14 +128,14 @@ TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own, in
         scene view = surface.view();
         if (ortho) view.view.ortho_height = 1.2 * glm::length(view.bounds.hi - view.bounds.lo);
         o.domain = domain;
-        avx2 = cpu;
+        o.packets = true;
         const frame a = examples::render_catalog(surface.name, o, view);
-        avx2 = false;
-        const frame b = examples::render_catalog(surface.name, o, view);
+        const frame b = [&] {
+          const dispatch_to own_copy(false);
+          return examples::render_catalog(surface.name, o, view);
+        }();
         o.packets = false; // and one pixel at a time, the reference
         const frame c = examples::render_catalog(surface.name, o, view);
-        o.packets = true;
-        avx2 = cpu;
         CHECK(a.totals.hits > 0);
         check_same_frame(a, b);
         check_same_frame(a, c);
@@ -132,25 +146,30 @@ TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own, in
 TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edges",
           "[raycast][packets]") {
   // Gradients a pixel can meet: ordinary, facing away from the viewer,
-  // vanishing, tiny (a length that underflows), huge (overflows), infinite,
-  // NaN; directions along the light and against it.
+  // vanishing (of either sign), tiny (a length that underflows), huge
+  // (overflows), infinite, NaN; directions along the light, against it,
+  // tangent to the first gradient, and NaN.
   const double inf = std::numeric_limits<double>::infinity(),
                nan = std::numeric_limits<double>::quiet_NaN();
-  const glm::dvec3 gradients[] = {{0.3, -1.2, 0.8}, {0, 0, 0},     {1e-200, 0, 0},
-                                  {1e300, 1e300, 0}, {inf, 0, 1},  {nan, 1, 0},
-                                  {-2, 0.5, 0.1},    {0, 0, -1e-3}, {5, 5, 5}};
+  const glm::dvec3 gradients[] = {{0.3, -1.2, 0.8},  {0, 0, 0},     {-0.0, -0.0, -0.0},
+                                  {1e-200, 0, 0},    {1e300, 1e300, 0}, {inf, 0, 1},
+                                  {nan, 1, 0},       {-2, 0.5, 0.1}, {-0.0, 0, -1e-3},
+                                  {5, 5, 5}};
   scene s;
   const glm::dvec3 light = glm::normalize(s.sun.direction);
-  const glm::dvec3 dirs[] = {glm::normalize(glm::dvec3(0.2, 0.9, -0.4)), -light, light,
-                             glm::normalize(glm::dvec3(-1, 0.1, 0.3))};
-  bool& avx2 = detail::avx2_dispatch();
-  const bool cpu = avx2;
+  const glm::dvec3 dirs[] = {glm::normalize(glm::dvec3(0.2, 0.9, -0.4)),
+                             -light,
+                             light,
+                             glm::normalize(glm::dvec3(-1, 0.1, 0.3)),
+                             glm::normalize(glm::cross(gradients[0], glm::dvec3(0, 0, 1))),
+                             {nan, 0, 0}};
+  const bool cpu = detail::avx2_dispatch();
   std::size_t lane = 0, lanes_checked = 0, singular = 0;
   detail::hit_lanes l{};
-  glm::dvec3 g_of[detail::ray_lanes], d_of[detail::ray_lanes];
+  glm::dvec3 g_of[detail::pixel_lanes], d_of[detail::pixel_lanes];
   const auto run = [&] {
     for (const bool copy : {cpu, false}) {
-      avx2 = copy;
+      const dispatch_to this_copy(copy);
       detail::hit_lanes out = l;
       detail::shade_lanes(s.color, light, out);
       for (std::size_t k = 0; k < lane; ++k) {
@@ -163,7 +182,6 @@ TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edge
         ++lanes_checked;
       }
     }
-    avx2 = cpu;
     lane = 0;
   };
   for (const glm::dvec3& g : gradients)
@@ -174,10 +192,10 @@ TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edge
       }
       g_of[lane] = g;
       d_of[lane] = d;
-      if (++lane == std::size_t(detail::ray_lanes)) run();
+      if (++lane == std::size_t(detail::pixel_lanes)) run();
     }
   run();
   CHECK(lanes_checked == 2 * std::size(gradients) * std::size(dirs));
-  // Singular: the vanishing, underflowing, overflowing, infinite and NaN gradients.
-  CHECK(singular == 2 * 5 * std::size(dirs));
+  // Singular: the two vanishing, the underflowing, overflowing, infinite and NaN gradients.
+  CHECK(singular == 2 * 6 * std::size(dirs));
 }

@@ -39,6 +39,9 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "affine.hpp"
 #include "detail/beam.hpp"
@@ -193,8 +196,11 @@ struct render_options {
   /// Packets: the pixel stage computes several pixels per step where their
   /// work is alike (the rays of a tile row, the hits' normals and shading,
   /// in SIMD lanes: AVX2's where the CPU has it), the same frame bit for
-  /// bit; false does one pixel at a time, the reference the tests compare
-  /// against.
+  /// bit (where the build does not fuse a*b + c into one rounding, as
+  /// x86-64's default flags do not: -march=x86-64-v3 may fuse the lanes'
+  /// and one pixel's operations differently, a few depths apart in their
+  /// last bits); false does one pixel at a time, the reference the tests
+  /// compare against.
   bool packets = true;
   unsigned threads = 0; ///< 0: one per core
   /// Called on the calling thread with (work done, work in all), now and
@@ -883,28 +889,29 @@ inline void beam_rays_of(const frame_job& job, const pixel_tile& t, const double
     }
 }
 
-/// The pixels beam_rays_in_lanes computes together.
-inline constexpr int ray_lanes = 16;
+/// The pixels the pixel stage's lane loops compute together: a tile row's
+/// rays (beam_rays_in_lanes), hits drawn at once (shade_lanes).
+inline constexpr int pixel_lanes = 16;
 
-/// std::sqrt of each of ray_lanes lanes, the same bits, two per instruction:
+/// std::sqrt of each of pixel_lanes lanes, the same bits, two per instruction:
 /// std::sqrt may set errno, which keeps GCC from making its loops SIMD.
 RANGECAST_INLINE void sqrt_in_lanes(double* x) noexcept {
 #if defined(__SSE2__)
-  for (int k = 0; k < ray_lanes; k += 2)
+  for (int k = 0; k < pixel_lanes; k += 2)
     _mm_storeu_pd(x + k, _mm_sqrt_pd(_mm_loadu_pd(x + k)));
 #else
-  for (int k = 0; k < ray_lanes; ++k)
+  for (int k = 0; k < pixel_lanes; ++k)
     x[k] = std::sqrt(x[k]);
 #endif
 }
 
-/// The same rays, bit for bit, computed a row of up to ray_lanes pixels at
+/// The same rays, bit for bit, computed a row of up to pixel_lanes pixels at
 /// a time, each step over all of them: image_plane::direction and clip()
 /// spelled out per axis in the same operations, in loops without a chain
 /// from one pixel to the next, so that the divisions and square roots of
 /// the row overlap (and -O3 makes the divisions SIMD), where one ray at a
-/// time waits for each in turn. Every loop runs all ray_lanes lanes (a
-/// fixed count, which GCC makes SIMD), so `us` must hold ray_lanes entries
+/// time waits for each in turn. Every loop runs all pixel_lanes lanes (a
+/// fixed count, which GCC makes SIMD), so `us` must hold pixel_lanes entries
 /// past the tile's last column; only the tile's own rays are kept.
 RANGECAST_INLINE void beam_rays_kernel(const frame_job& job, const pixel_tile& t, const double* us,
                                        const double* vs, std::vector<beam_ray>& rays) {
@@ -913,30 +920,30 @@ RANGECAST_INLINE void beam_rays_kernel(const frame_job& job, const pixel_tile& t
   const bool in_box = job.o.domain == ray_domain::box;
   const box& b = job.s.bounds;
   const glm::dvec3& eye = job.s.view.eye;
-  double w[3][ray_lanes], enter[ray_lanes], exit[ray_lanes];
+  double w[3][pixel_lanes], enter[pixel_lanes], exit[pixel_lanes];
   for (int j = t.j0; j < t.j1; ++j)
-    for (int i0 = t.i0; i0 < t.i1; i0 += ray_lanes) {
-      const int n = std::min(ray_lanes, t.i1 - i0);
+    for (int i0 = t.i0; i0 < t.i1; i0 += pixel_lanes) {
+      const int n = std::min(pixel_lanes, t.i1 - i0);
       const double v = vs[j];
       for (int axis = 0; axis < 3; ++axis)
-        for (int k = 0; k < ray_lanes; ++k)
+        for (int k = 0; k < pixel_lanes; ++k)
           w[axis][k] = (plane.forward[axis] + us[i0 + k] * plane.right[axis]) + v * plane.up[axis];
-      double scale[ray_lanes];
-      for (int k = 0; k < ray_lanes; ++k)
+      double scale[pixel_lanes];
+      for (int k = 0; k < pixel_lanes; ++k)
         scale[k] = (w[0][k] * w[0][k] + w[1][k] * w[1][k]) + w[2][k] * w[2][k];
       sqrt_in_lanes(scale);
-      for (int k = 0; k < ray_lanes; ++k)
+      for (int k = 0; k < pixel_lanes; ++k)
         scale[k] = 1.0 / scale[k];
       for (int axis = 0; axis < 3; ++axis)
-        for (int k = 0; k < ray_lanes; ++k)
+        for (int k = 0; k < pixel_lanes; ++k)
           w[axis][k] *= scale[k]; // now the direction
-      for (int k = 0; k < ray_lanes; ++k) {
+      for (int k = 0; k < pixel_lanes; ++k) {
         enter[k] = 0.0;
         exit[k] = in_box ? std::numeric_limits<double>::infinity() : job.far;
       }
       if (in_box)
         for (int axis = 0; axis < 3; ++axis)
-          for (int k = 0; k < ray_lanes; ++k) {
+          for (int k = 0; k < pixel_lanes; ++k) {
             // clip()'s slab step; std::max(a, b) is a < b ? b : a, so a NaN slab end leaves it.
             const double inv = 1.0 / w[axis][k];
             const double a = (b.lo[axis] - eye[axis]) * inv, c = (b.hi[axis] - eye[axis]) * inv;
@@ -968,12 +975,12 @@ inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const 
   beam_rays_kernel(job, t, us, vs, rays);
 }
 
-/// Up to ray_lanes hits, drawn together: each hit's gradient and ray
+/// Up to pixel_lanes hits, drawn together: each hit's gradient and ray
 /// direction in, its colour and singular flag out.
 struct hit_lanes {
-  double g[3][ray_lanes], dir[3][ray_lanes];
-  float color[3][ray_lanes];
-  bool singular[ray_lanes];
+  double g[3][pixel_lanes], dir[3][pixel_lanes];
+  float color[3][pixel_lanes];
+  bool singular[pixel_lanes];
 };
 
 /// unit_normal and shade for every lane of l, bit for bit as one pixel at a
@@ -984,33 +991,35 @@ struct hit_lanes {
 RANGECAST_INLINE void shade_lanes_kernel(const glm::dvec3& base, const glm::dvec3& light,
                                          hit_lanes& l) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  double n[3][ray_lanes], length[ray_lanes], halfway[3][ray_lanes], scale[ray_lanes];
-  for (int k = 0; k < ray_lanes; ++k)
+  double n[3][pixel_lanes], length[pixel_lanes], halfway[3][pixel_lanes], scale[pixel_lanes];
+  for (int k = 0; k < pixel_lanes; ++k)
     length[k] = (l.g[0][k] * l.g[0][k] + l.g[1][k] * l.g[1][k]) + l.g[2][k] * l.g[2][k];
   sqrt_in_lanes(length);
-  for (int k = 0; k < ray_lanes; ++k)
+  for (int k = 0; k < pixel_lanes; ++k)
     l.singular[k] = !(length[k] > 0 && length[k] < inf); // unit_normal's nullopt
   for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < ray_lanes; ++k)
-      n[a][k] = l.singular[k] ? -l.dir[a][k] : l.g[a][k] / length[k];
-  for (int k = 0; k < ray_lanes; ++k) { // turned towards the viewer
+    for (int k = 0; k < pixel_lanes; ++k) {
+      const double unit = l.g[a][k] / length[k]; // on every lane, so that the loop goes SIMD
+      n[a][k] = l.singular[k] ? -l.dir[a][k] : unit;
+    }
+  for (int k = 0; k < pixel_lanes; ++k) { // turned towards the viewer
     const bool away = (n[0][k] * l.dir[0][k] + n[1][k] * l.dir[1][k]) + n[2][k] * l.dir[2][k] > 0;
     for (int a = 0; a < 3; ++a)
       n[a][k] = away ? -n[a][k] : n[a][k];
   }
   for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < ray_lanes; ++k)
+    for (int k = 0; k < pixel_lanes; ++k)
       halfway[a][k] = light[a] - l.dir[a][k];
-  for (int k = 0; k < ray_lanes; ++k)
+  for (int k = 0; k < pixel_lanes; ++k)
     scale[k] = (halfway[0][k] * halfway[0][k] + halfway[1][k] * halfway[1][k]) +
                halfway[2][k] * halfway[2][k];
   sqrt_in_lanes(scale);
-  for (int k = 0; k < ray_lanes; ++k)
+  for (int k = 0; k < pixel_lanes; ++k)
     scale[k] = 1.0 / scale[k];
   for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < ray_lanes; ++k)
+    for (int k = 0; k < pixel_lanes; ++k)
       halfway[a][k] *= scale[k];
-  for (int k = 0; k < ray_lanes; ++k) {
+  for (int k = 0; k < pixel_lanes; ++k) {
     const double d = (n[0][k] * light[0] + n[1][k] * light[1]) + n[2][k] * light[2];
     const double diffuse = 0.0 < d ? d : 0.0;
     const double h = (n[0][k] * halfway[0][k] + n[1][k] * halfway[1][k]) + n[2][k] * halfway[2][k];
@@ -1039,7 +1048,7 @@ inline void shade_lanes(const glm::dvec3& base, const glm::dvec3& light, hit_lan
 }
 
 /// The hits of pixel searches that deferred their shading, drawn
-/// ray_lanes at a time (shade_lanes) from the gradients added.
+/// pixel_lanes at a time (shade_lanes) from the gradients added.
 template <class Search>
 class shading_lanes {
 public:
@@ -1052,12 +1061,12 @@ public:
     }
     hits_[n_] = &p;
     instructions_[n_] = instructions;
-    if (++n_ == ray_lanes) flush();
+    if (++n_ == pixel_lanes) flush();
   }
   /// Draws the hits added since the last flush.
   void flush() {
     if (n_ == 0) return;
-    for (int k = n_; k < ray_lanes; ++k) // spare lanes: a harmless direction, not read
+    for (int k = n_; k < pixel_lanes; ++k) // spare lanes: a harmless direction, not read
       for (int a = 0; a < 3; ++a)
         lanes_.g[a][k] = lanes_.dir[a][k] = 1.0;
     shade_lanes(job_.s.color, job_.to_light, lanes_);
@@ -1073,8 +1082,8 @@ public:
 private:
   const frame_job& job_;
   hit_lanes lanes_;
-  std::array<Search*, ray_lanes> hits_{};
-  std::array<std::size_t, ray_lanes> instructions_{};
+  std::array<Search*, pixel_lanes> hits_{};
+  std::array<std::size_t, pixel_lanes> instructions_{};
   int n_ = 0;
 };
 
@@ -1084,7 +1093,7 @@ private:
 /// surface_gradient's own evaluation (packet.hpp). Each pixel's
 /// instructions, and h's count, as one evaluation per hit.
 template <class Search>
-void normal_packets(const tape_ref& h, std::span<Search> searches, shading_lanes<Search>& out) {
+void gradient_packets(const tape_ref& h, std::span<Search> searches, shading_lanes<Search>& out) {
   constexpr std::size_t lanes = 8;
   using P = packet<gradient_t, lanes>;
   std::array<Search*, lanes> batch{};
@@ -1128,7 +1137,7 @@ struct leaf_caster {
   bool shade_in_lanes = false;
 
   beam_ray& ray(int i, int j) const { return rays[top.index(i, j)]; }
-  /// The hits found since the last call drawn, ray_lanes at a time (a
+  /// The hits found since the last call drawn, pixel_lanes at a time (a
   /// tape's normals in packets too; a compiled surface's dual evaluation
   /// costs no dispatch, so one at a time).
   void shade_hits(const H& h) {
@@ -1136,7 +1145,7 @@ struct leaf_caster {
     using Search = pixel_search<X, H>;
     shading_lanes<Search> lanes(job);
     if constexpr (std::same_as<H, tape_ref>) {
-      normal_packets(h, std::span(searches), lanes);
+      gradient_packets(h, std::span(searches), lanes);
     } else {
       for (Search& p : searches)
         if (p.unshaded()) lanes.add(p, surface_gradient(h, p.hit()), 0);
@@ -1223,8 +1232,8 @@ void cast_tiles(const H& h, frame_job& job, std::vector<root_stats>& stats, bool
   const std::size_t tiles_x = std::size_t((job.held.x1 - 1) / settings.top + 1 - tx0),
                     tiles_y = std::size_t((job.held.y1 - 1) / settings.top + 1 - ty0);
   // Padded to whole lanes past the last column (beam_rays_in_lanes).
-  std::vector<double> us(std::size_t(o.width) + ray_lanes), vs(std::size_t(o.height));
-  for (int i = 0; i < o.width + ray_lanes; ++i)
+  std::vector<double> us(std::size_t(o.width) + pixel_lanes), vs(std::size_t(o.height));
+  for (int i = 0; i < o.width + pixel_lanes; ++i)
     us[std::size_t(i)] = job.plane.u(std::min(i, o.width - 1));
   for (int j = 0; j < o.height; ++j)
     vs[std::size_t(j)] = job.plane.v(j);

@@ -647,7 +647,9 @@ RANGECAST_INLINE void execute(const tape_instruction& i, X& out, const X& a, Slo
     l.binary([](const auto& u, const auto& v) { return max(u, v); });
     break;
   default:
-    // On one number, the case's bound check measured faster kept.
+    // Past every tape_op. On packets the compiler is told so, and the
+    // dispatch has no bound check; on one number, the check measured faster
+    // kept (7% on an interval's torus, against every case returning).
     if constexpr (Step::on_packets) no_other_op();
   }
 }

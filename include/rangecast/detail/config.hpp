@@ -44,12 +44,15 @@
 // A few fixed-lane loops (the pixel stage's rays and shading) are compiled
 // twice on x86-64, for the build's flags and for AVX2, and run the AVX2
 // copy where the CPU has it (detail::avx2_dispatch): the default build, for
-// any x86-64, then gets four doubles per instruction instead of SSE2's two.
-// AVX2 without FMA: both copies round every operation alike, bit for bit.
-// Not where the build already targets AVX2, nor with RANGECAST_NO_DISPATCH
-// defined (in every translation unit alike: the copies are inline).
+// any x86-64, then gets AVX2's registers there (most steps four doubles an
+// instruction instead of SSE2's two; the square roots stay two). AVX2
+// without FMA: both copies round every operation alike, bit for bit.
+// Not where the build already targets AVX2, nor under MSVC's ABI (clang-cl
+// links no CPU-model runtime), nor with RANGECAST_NO_DISPATCH defined. Like
+// -m flags, that must be alike in every translation unit: the copies are
+// inline functions.
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(__AVX2__) &&      \
-    !defined(RANGECAST_NO_DISPATCH)
+    !defined(_MSC_VER) && !defined(RANGECAST_NO_DISPATCH)
 #define RANGECAST_AVX2_DISPATCH 1
 #define RANGECAST_TARGET_AVX2 __attribute__((target("avx2")))
 #else
@@ -63,7 +66,9 @@ namespace rangecast::detail {
 /// other copy against it; nothing else writes it.
 inline bool& avx2_dispatch() noexcept {
 #if RANGECAST_AVX2_DISPATCH
-  static bool on = __builtin_cpu_supports("avx2");
+  // __builtin_cpu_init first: a static constructor may get here before the
+  // runtime has asked the CPU (it would read "no").
+  static bool on = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #else
   static bool on = false;
 #endif
