@@ -2,12 +2,13 @@
 // at image sides 256 to 2048 (2 threads by default), interleaved round by
 // round: the defaults' render, the same with one pixel at a time (packets
 // off: the frame is the same, bit for bit), the defaults without the pixel
-// stage's AVX2 copies where the CPU has them (the same frame: SSE2's two
-// lanes an instruction instead of four), and the floor a per-pixel renderer cannot go
-// under, one plain double evaluation of h per pixel with the ray set up
-// (direction, box overlap) and a depth written; their ratio, and how each
-// grows with the pixel count. With --peer, Fidget renders the same surface
-// at each side in the same rounds, as a process of its own.
+// stage's AVX2 copies where the CPU has them (the same frame, on SSE2's
+// registers), and the floor a per-pixel renderer cannot go under, one plain
+// double evaluation of h per pixel with the ray set up (direction, box
+// overlap) and a depth written; their ratio, and how each grows with the
+// pixel count. With --peer, Fidget renders the same surfaces at the same
+// sides once all of ours are timed, as many times each, as a process of
+// its own.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -101,13 +102,15 @@ int main(int argc, char** argv) {
 
   bench::print_machine(threads);
   const bool avx2 = detail::avx2_dispatch();
-  if (!avx2) std::cerr << "pixels: no AVX2 copy runs here (not x86-64, built for AVX2, or the CPU lacks it)\n";
+  if (!avx2)
+    std::cerr
+        << "pixels: no AVX2 copy runs here (not x86-64, built for AVX2, or the CPU lacks it)\n";
   std::vector<cell> cells;
   const auto measure = [&](auto surface) {
     const scene view = surface.view();
     for (const int size : sizes) {
       std::cerr << "pixels: " << surface.title << ' ' << size << "...\n";
-      std::vector<double> rendered, scalar, without_avx2, floors, peers, depths;
+      std::vector<double> rendered, scalar, without_avx2, floors, depths;
       std::size_t differing = 0;
       double tile_proven = 0;
       render_options o;
@@ -135,21 +138,28 @@ int main(int argc, char** argv) {
         scalar.push_back(g.totals.seconds * 1e3);
         if (sse2) without_avx2.push_back(sse2->totals.seconds * 1e3);
         floors.push_back(floor);
-        if (!peer.empty())
-          if (const auto t = bench::run_peer(peer, std::string(surface.name), size, threads))
-            peers.push_back(*t);
       }
-      cells.push_back({std::string(surface.name), std::string(surface.title), size,
-                       bench::median(rendered), bench::median(scalar), bench::median(floors),
-                       without_avx2.empty() ? std::nullopt
-                                            : std::optional(bench::median(without_avx2)),
-                       peers.empty() ? std::nullopt : std::optional(bench::median(peers)),
-                       differing, tile_proven});
+      cells.push_back(
+          {std::string(surface.name), std::string(surface.title), size, bench::median(rendered),
+           bench::median(scalar), bench::median(floors),
+           without_avx2.empty() ? std::nullopt : std::optional(bench::median(without_avx2)),
+           std::nullopt, differing, tile_proven});
     }
   };
   measure(surfaces::sphere{});
   measure(surfaces::torus{});
   measure(surfaces::mitchell{});
+  // Fidget after all of ours, as many renders a cell: for seconds after a
+  // batch of its 2048 x 2048 renders, ours ran up to 1.7x slow (a pause of
+  // a second did not help), which read as a packets' or AVX2's loss.
+  for (cell& c : cells) {
+    if (peer.empty()) break;
+    std::cerr << "pixels: Fidget, " << c.title << ' ' << c.size << "...\n";
+    std::vector<double> peers;
+    for (int round = 0; round < reps; ++round)
+      if (const auto t = bench::run_peer(peer, c.surface, c.size, threads)) peers.push_back(*t);
+    if (!peers.empty()) c.peer_ms = bench::median(peers);
+  }
 
   using bench::format;
   std::ostringstream md;
@@ -157,7 +167,8 @@ int main(int argc, char** argv) {
      << " rounds after one warm-up, interleaved; the floor is one double evaluation of h per "
         "pixel with its ray set up; one pixel at a time: the defaults without packets (the same "
         "frame); AVX2's speed-up: the defaults over the same without the pixel stage's AVX2 "
-        "copies (the same frame; — where none runs); hits proven by tiles: the hits a leaf tile's form proved, with no search of "
+        "copies (the same frame; — where none runs); hits proven by tiles: the hits a leaf tile's "
+        "form proved, with no search of "
         "their own.\n\n| surface | side | defaults ms | one pixel at a time ms | packets' speed-up "
         "| AVX2's speed-up | floor ms | defaults / floor | time / time at "
      << sizes.front() << " | hits proven by tiles |"

@@ -8,9 +8,9 @@
 // and the per-ray one disagree. Beside them, in the same rounds, the
 // defaults on an orthographic view along -z whose pixels are Fidget's voxel
 // columns (bench/peer.hpp: ortho_like_fidget). With --peer, Fidget
-// (bench/peers/fidget) renders the same surface in the same rounds, as a
-// process of its own, and its depths are compared with the orthographic
-// frame's pixel by pixel.
+// (bench/peers/fidget) renders every surface as many times once all of ours
+// are timed, as a process of its own, and its depths are compared with the
+// orthographic frame's pixel by pixel.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
   app.add_option("-j,--threads", threads, "Render threads")
       ->check(CLI::Range(1u, 1024u))
       ->capture_default_str();
-  app.add_option("--peer", peer,
-                 "Fidget's peer binary (bench/peers/fidget), run once per surface and round");
+  app.add_option(
+      "--peer", peer,
+      "Fidget's peer binary (bench/peers/fidget), run as many times per surface, after ours");
   app.add_option("--markdown", markdown_path, "Also write the table as markdown");
   app.add_option("--csv", csv_path, "Also write every cell as CSV");
   app.add_flag("--smoke", smoke, "A tiny run for the tests: 16x16, one round");
@@ -117,6 +118,15 @@ int main(int argc, char** argv) {
 
   bench::print_machine(threads);
   std::vector<row> rows;
+  // What Fidget's runs need of a surface's: its row, and our frame on its grid.
+  struct peer_job {
+    std::size_t row;
+    bool square;
+    frame ortho_frame;
+    scene ortho;
+    bench::fidget_grid grid;
+  };
+  std::vector<peer_job> peer_jobs;
   surfaces::for_each([&](auto surface) {
     std::cerr << "speed: " << surface.title << "...\n";
     const scene view = surface.view();
@@ -124,7 +134,7 @@ int main(int argc, char** argv) {
     r.name = surface.name;
     r.title = surface.title;
     std::vector<std::vector<double>> times(configs.size());
-    std::vector<double> peer_times, ortho_times, peer_ortho_times;
+    std::vector<double> ortho_times;
     r.evals_per_px.resize(configs.size());
     // Fidget's grid and the orthographic view on it; checked for every pixel.
     const bench::fidget_grid grid{view.bounds, size, size, true};
@@ -174,34 +184,42 @@ int main(int argc, char** argv) {
         r.disputed = a.unproven.size();
         r.contradicted = a.broken.size();
       }
-      if (round >= 0 && !peer.empty()) {
-        // The first timed round also writes the depths of the grid ours matches.
-        const std::string depth_out = round == 0 ? "--depth-out '" + depth_dir + "'" : "";
-        const auto t = bench::run_peer(peer, r.name, size, threads, square ? depth_out : "");
-        if (t) peer_times.push_back(*t);
-        if (square) {
-          if (t) peer_ortho_times.push_back(*t);
-        } else if (const auto u =
-                       bench::run_peer(peer, r.name, size, threads, "--isotropic " + depth_out)) {
-          peer_ortho_times.push_back(*u);
-        }
-      }
     }
     for (const auto& t : times)
       r.ms.push_back(median(t));
     r.ortho_ms = median(ortho_times);
-    if (!peer_times.empty()) r.peer_ms = median(peer_times);
-    if (!peer_ortho_times.empty()) r.peer_ortho_ms = median(peer_ortho_times);
-    if (!peer.empty()) {
-      const std::string file = depth_dir + "/" + r.name + "-depth.bin";
-      if (const auto depth = bench::read_peer_depth(file, size))
-        r.agrees = bench::compare_depths(ortho_frame, ortho, grid, *depth);
-      else
-        std::cerr << "speed: " << r.title << ": no depths from the peer in " << file << '\n';
-      std::filesystem::remove(file);
-    }
+    if (!peer.empty())
+      peer_jobs.push_back({rows.size(), square, std::move(ortho_frame), ortho, grid});
     rows.push_back(std::move(r));
   });
+  // Fidget once all of ours are timed, as many renders a surface: for
+  // seconds after a batch of its renders, ours ran up to 1.7x slow
+  // (bench/pixels measured it), which would have read as our loss.
+  for (const peer_job& job : peer_jobs) {
+    row& r = rows[job.row];
+    std::cerr << "speed: Fidget, " << r.title << "...\n";
+    std::vector<double> peer_times, peer_ortho_times;
+    for (int round = 0; round < reps; ++round) {
+      // The first round also writes the depths of the grid ours matches.
+      const std::string depth_out = round == 0 ? "--depth-out '" + depth_dir + "'" : "";
+      const auto t = bench::run_peer(peer, r.name, size, threads, job.square ? depth_out : "");
+      if (t) peer_times.push_back(*t);
+      if (job.square) {
+        if (t) peer_ortho_times.push_back(*t);
+      } else if (const auto u =
+                     bench::run_peer(peer, r.name, size, threads, "--isotropic " + depth_out)) {
+        peer_ortho_times.push_back(*u);
+      }
+    }
+    if (!peer_times.empty()) r.peer_ms = median(peer_times);
+    if (!peer_ortho_times.empty()) r.peer_ortho_ms = median(peer_ortho_times);
+    const std::string file = depth_dir + "/" + r.name + "-depth.bin";
+    if (const auto depth = bench::read_peer_depth(file, size))
+      r.agrees = bench::compare_depths(job.ortho_frame, job.ortho, job.grid, *depth);
+    else
+      std::cerr << "speed: " << r.title << ": no depths from the peer in " << file << '\n';
+    std::filesystem::remove(file);
+  }
   if (!depth_dir.empty()) std::filesystem::remove_all(depth_dir);
 
   std::ostringstream md;
@@ -210,7 +228,7 @@ int main(int argc, char** argv) {
      << " rounds after one warm-up, configurations interleaved";
   if (!peer.empty())
     md << "; Fidget "
-       << (rows.front().peer_ms ? "(JIT, in each round, its own process)"
+       << (rows.front().peer_ms ? "(JIT, its own process, as many renders once ours are timed)"
                                 : "(asked for, but it printed no time)");
   md << ".\n\n| surface |";
   for (const config& c : configs)

@@ -151,10 +151,9 @@ TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edge
   // tangent to the first gradient, and NaN.
   const double inf = std::numeric_limits<double>::infinity(),
                nan = std::numeric_limits<double>::quiet_NaN();
-  const glm::dvec3 gradients[] = {{0.3, -1.2, 0.8},  {0, 0, 0},     {-0.0, -0.0, -0.0},
-                                  {1e-200, 0, 0},    {1e300, 1e300, 0}, {inf, 0, 1},
-                                  {nan, 1, 0},       {-2, 0.5, 0.1}, {-0.0, 0, -1e-3},
-                                  {5, 5, 5}};
+  const glm::dvec3 gradients[] = {
+      {0.3, -1.2, 0.8}, {0, 0, 0},   {-0.0, -0.0, -0.0}, {1e-200, 0, 0},   {1e300, 1e300, 0},
+      {inf, 0, 1},      {nan, 1, 0}, {-2, 0.5, 0.1},     {-0.0, 0, -1e-3}, {5, 5, 5}};
   scene s;
   const glm::dvec3 light = glm::normalize(s.sun.direction);
   const glm::dvec3 dirs[] = {glm::normalize(glm::dvec3(0.2, 0.9, -0.4)),

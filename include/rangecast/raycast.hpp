@@ -441,7 +441,8 @@ inline std::optional<glm::dvec3> unit_normal(const gradient_t& f) noexcept {
 /// render it.
 template <class H>
 RANGECAST_NOINLINE gradient_t surface_gradient(const H& h, const glm::dvec3& p) {
-  return h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1), gradient_t::variable(p.z, 2));
+  return h(gradient_t::variable(p.x, 0), gradient_t::variable(p.y, 1),
+           gradient_t::variable(p.z, 2));
 }
 /// The unit normal of h at p, from its gradient; nullopt where the gradient
 /// vanishes or is not finite (singular points, Steiner's axes).
@@ -1035,8 +1036,8 @@ RANGECAST_INLINE void shade_lanes_kernel(const glm::dvec3& base, const glm::dvec
   }
 }
 #if RANGECAST_AVX2_DISPATCH
-RANGECAST_TARGET_AVX2 inline void shade_lanes_avx2(const glm::dvec3& base,
-                                                   const glm::dvec3& light, hit_lanes& l) {
+RANGECAST_TARGET_AVX2 inline void shade_lanes_avx2(const glm::dvec3& base, const glm::dvec3& light,
+                                                   hit_lanes& l) {
   shade_lanes_kernel(base, light, l);
 }
 #endif
