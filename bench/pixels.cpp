@@ -123,9 +123,8 @@ int main(int argc, char** argv) {
         const frame g = examples::render_catalog(surface.name, one_at_a_time);
         std::optional<frame> sse2;
         if (avx2) {
-          detail::avx2_dispatch() = false;
+          const detail::dispatch_to own_copy(false);
           sse2 = examples::render_catalog(surface.name, o);
-          detail::avx2_dispatch() = true;
         }
         const double floor = floor_ms(surface, view, size, threads, depths);
         if (round < 0) {

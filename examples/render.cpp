@@ -533,9 +533,10 @@ void add_search_options(CLI::App& app, settings& s, command_line& c) {
   app.add_flag("--no-shrink", c.no_shrink,
                "Equations and models: run the whole tape everywhere, not the tape shrunk to "
                "each tile and piece of a search (the same roots; for comparison)");
-  app.add_flag("--no-packets", c.no_packets,
-               "One pixel at a time: no rays of a tile row, or normals and shading of hits, computed "
-               "together (the same image, bit for bit; for comparison)");
+  app.add_flag(
+      "--no-packets", c.no_packets,
+      "One pixel at a time: no rays of a tile row, or normals and shading of hits, computed "
+      "together (the same image, bit for bit; for comparison)");
   app.add_option("--size", s.size, "Image size: N or WxH")->capture_default_str();
   app.add_option("-t,--tolerance", c.tolerance,
                  "Root tolerance, relative to the surface's box diagonal")

@@ -42,21 +42,6 @@ void check_tape(const expression& h, const scene& s, render_options o) {
   }
 }
 
-/// Runs the dispatched loops' AVX2 copy or not while it lives, and puts
-/// back the CPU's answer, also when a check throws.
-class dispatch_to {
-public:
-  explicit dispatch_to(bool avx2) : saved_(detail::avx2_dispatch()) {
-    detail::avx2_dispatch() = avx2;
-  }
-  ~dispatch_to() { detail::avx2_dispatch() = saved_; }
-  dispatch_to(const dispatch_to&) = delete;
-  dispatch_to& operator=(const dispatch_to&) = delete;
-
-private:
-  bool saved_;
-};
-
 scene unit_view() {
   scene s;
   s.bounds = {glm::dvec3(-1.0), glm::dvec3(1.0)};
@@ -131,7 +116,7 @@ TEST_CASE("the pixel stage's AVX2 copies render the frame of the build's own, in
         o.packets = true;
         const frame a = examples::render_catalog(surface.name, o, view);
         const frame b = [&] {
-          const dispatch_to own_copy(false);
+          const detail::dispatch_to own_copy(false);
           return examples::render_catalog(surface.name, o, view);
         }();
         o.packets = false; // and one pixel at a time, the reference
@@ -168,7 +153,7 @@ TEST_CASE("hits shaded in lanes: unit_normal and shade, bit for bit, at the edge
   glm::dvec3 g_of[detail::pixel_lanes], d_of[detail::pixel_lanes];
   const auto run = [&] {
     for (const bool copy : {cpu, false}) {
-      const dispatch_to this_copy(copy);
+      const detail::dispatch_to this_copy(copy);
       detail::hit_lanes out = l;
       detail::shade_lanes(s.color, light, out);
       for (std::size_t k = 0; k < lane; ++k) {

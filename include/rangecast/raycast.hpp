@@ -961,19 +961,9 @@ RANGECAST_INLINE void beam_rays_kernel(const frame_job& job, const pixel_tile& t
       }
     }
 }
-#if RANGECAST_AVX2_DISPATCH
-RANGECAST_TARGET_AVX2 inline void beam_rays_avx2(const frame_job& job, const pixel_tile& t,
-                                                 const double* us, const double* vs,
-                                                 std::vector<beam_ray>& rays) {
-  beam_rays_kernel(job, t, us, vs, rays);
-}
-#endif
 inline void beam_rays_in_lanes(const frame_job& job, const pixel_tile& t, const double* us,
                                const double* vs, std::vector<beam_ray>& rays) {
-#if RANGECAST_AVX2_DISPATCH
-  if (avx2_dispatch()) return beam_rays_avx2(job, t, us, vs, rays);
-#endif
-  beam_rays_kernel(job, t, us, vs, rays);
+  dispatched<beam_rays_kernel>(job, t, us, vs, rays);
 }
 
 /// Up to pixel_lanes hits, drawn together: each hit's gradient and ray
@@ -1035,17 +1025,8 @@ RANGECAST_INLINE void shade_lanes_kernel(const glm::dvec3& base, const glm::dvec
     }
   }
 }
-#if RANGECAST_AVX2_DISPATCH
-RANGECAST_TARGET_AVX2 inline void shade_lanes_avx2(const glm::dvec3& base, const glm::dvec3& light,
-                                                   hit_lanes& l) {
-  shade_lanes_kernel(base, light, l);
-}
-#endif
 inline void shade_lanes(const glm::dvec3& base, const glm::dvec3& light, hit_lanes& l) {
-#if RANGECAST_AVX2_DISPATCH
-  if (avx2_dispatch()) return shade_lanes_avx2(base, light, l);
-#endif
-  shade_lanes_kernel(base, light, l);
+  dispatched<shade_lanes_kernel>(base, light, l);
 }
 
 /// The hits of pixel searches that deferred their shading, drawn

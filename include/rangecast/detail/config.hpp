@@ -75,6 +75,37 @@ inline bool& avx2_dispatch() noexcept {
   return on;
 }
 
+/// Runs the dispatched loops' AVX2 copy or not while it lives (tests and
+/// benchmarks comparing the copies), then puts the CPU's answer back, also
+/// when what ran in between threw.
+class dispatch_to {
+public:
+  explicit dispatch_to(bool avx2) noexcept : saved_(avx2_dispatch()) { avx2_dispatch() = avx2; }
+  ~dispatch_to() { avx2_dispatch() = saved_; }
+  dispatch_to(const dispatch_to&) = delete;
+  dispatch_to& operator=(const dispatch_to&) = delete;
+
+private:
+  bool saved_;
+};
+
+#if RANGECAST_AVX2_DISPATCH
+/// Kernel (an always-inlined function) compiled into this AVX2 copy.
+template <auto Kernel, class... A>
+RANGECAST_TARGET_AVX2 void avx2_copy(A&... a) {
+  Kernel(a...);
+}
+#endif
+
+/// Kernel(a...), in its AVX2 copy where avx2_dispatch() says so.
+template <auto Kernel, class... A>
+inline void dispatched(A&... a) {
+#if RANGECAST_AVX2_DISPATCH
+  if (avx2_dispatch()) return avx2_copy<Kernel>(a...);
+#endif
+  Kernel(a...);
+}
+
 /// How many inclusions on this thread dropped part of an operand's range
 /// because the function has no real value there (sqrt below 0). The result
 /// then encloses f only where f is defined: f is not continuous on the
